@@ -4,6 +4,7 @@
 
 #include "app/build.h"
 #include "app/info.h"
+#include "app/regress_command.h"
 #include "app/run.h"
 
 int main(int argc, char** argv) {
@@ -36,6 +37,19 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("info", "Versions, registered plugins and their attributes");
 
+  ahcsim::RegressOptions regress_options;
+  CLI::App* regress = app.add_subcommand(
+      "regress", "Run a physics regression suite against its baselines (docs/regress.md)");
+  regress->add_option("suite", regress_options.suite_path, "suite TOML file")->required();
+  regress->add_option("-j,--jobs", regress_options.jobs,
+                      "cases run in parallel (default: hardware threads)");
+  regress->add_option("--junit", regress_options.junit_path, "also write a JUnit XML report");
+  regress->add_flag("--update", regress_options.update,
+                    "bless this run: rewrite golden files and expected values (refused under CI)");
+  regress->add_option("-o,--output", regress_options.output_dir,
+                      "folder for the case runs (default renders/regress/<suite>/)");
+  regress->add_option("--case", regress_options.only_cases, "run only this case (repeatable)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,6 +59,7 @@ int main(int argc, char** argv) {
     ahcsim::PrintInfo(std::cout);
     return 0;
   }
+  if (app.got_subcommand("regress")) return ahcsim::RegressCommand(regress_options);
   try {
     const ahcsim::Scenario scenario = ahcsim::LoadScenarioFile(scenario_path, sets);
     if (app.got_subcommand("render"))

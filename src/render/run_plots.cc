@@ -139,4 +139,35 @@ void WriteChartPngs(const std::vector<std::pair<std::string, LineChart>>& charts
   }
 }
 
+void WriteStackedChartPngs(const std::vector<std::pair<std::string, std::vector<LineChart>>>& pages,
+                           const std::string& dir, PlotSize chart_size) {
+  if (pages.empty()) return;
+  const int per_page = static_cast<int>(pages.front().second.size());
+  for (const auto& [name, charts] : pages)
+    if (static_cast<int>(charts.size()) != per_page || per_page == 0)
+      throw RenderError(dir + "/" + name + ": pages must hold the same number of charts");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw RenderError(dir + ": cannot create folder: " + ec.message());
+  std::unique_ptr<mjModel, void (*)(mjModel*)> model(EmptyModel(), mj_deleteModel);
+  CanvasConfig config;
+  config.width_px = chart_size.width_px;
+  config.height_px = chart_size.height_px * per_page;
+  config.font_scale = 100;
+  config.msaa_samples = 4;
+  Canvas canvas(model.get(), config);
+  ChartRenderer renderer;
+  RgbImage image;
+  for (const auto& [name, charts] : pages) {
+    mjr_rectangle(canvas.viewport(), 1, 1, 1, 1);
+    for (int i = 0; i < per_page; ++i) {  // GL's origin is bottom left: chart 0 on top
+      const mjrRect viewport{0, (per_page - 1 - i) * chart_size.height_px, chart_size.width_px,
+                             chart_size.height_px};
+      renderer.Draw(charts[i], ChartStyle::Report(), viewport, canvas.context());
+    }
+    canvas.Read(&image);
+    WritePng(dir + "/" + name, image);
+  }
+}
+
 }  // namespace ahcsim

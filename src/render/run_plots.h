@@ -44,4 +44,9 @@ class RunPlots {
 void WriteChartPngs(const std::vector<std::pair<std::string, LineChart>>& charts,
                     const std::string& dir, PlotSize size);
 
+// Renders each page's charts stacked top to bottom, each chart `chart_size`, into one PNG per
+// page (dir/<name>); every page must hold the same number of charts. Throws RenderError.
+void WriteStackedChartPngs(const std::vector<std::pair<std::string, std::vector<LineChart>>>& pages,
+                           const std::string& dir, PlotSize chart_size);
+
 }  // namespace ahcsim

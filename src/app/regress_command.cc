@@ -1,0 +1,387 @@
+#include "app/regress_command.h"
+
+#include <mujoco/mujoco.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "app/build.h"
+#include "app/regress_plots.h"
+#include "app/run.h"
+#include "io/atomic_file.h"
+#include "io/number_format.h"
+#include "regress/baseline_diff.h"
+#include "regress/case_check.h"
+#include "regress/expected_values.h"
+#include "regress/report.h"
+#include "regress/series.h"
+#include "regress/suite.h"
+#include "render/image.h"
+
+namespace ahcsim {
+namespace {
+
+namespace fs = std::filesystem;
+using regress::CaseSpec;
+using regress::SuiteError;
+using regress::SuiteSpec;
+
+// A case with its scenario loaded and its folder chosen.
+struct PreparedCase {
+  const CaseSpec* spec = nullptr;
+  std::optional<Scenario> scenario;
+  std::string dir;
+};
+
+// What one run left behind, read on the worker thread.
+struct RunOutput {
+  int status = -1;
+  double wall_time_s = 0;
+  regress::SummaryNumbers summary;
+  regress::SeriesTable series;  // the golden columns of timeseries.csv
+  std::string read_error;       // outputs missing or unreadable
+};
+
+std::string Versions() {
+  return std::string("ahcsim ") + AHCSIM_VERSION + ", MuJoCo " + mj_versionString();
+}
+
+std::string Seconds(double t_s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f s", t_s);
+  return buf;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string RunFailureText(int status) {
+  switch (status) {
+    case 2:
+      return "exit status 2: the scenario was refused (message above)";
+    case 3:
+      return "exit status 3: the run diverged (summary.json events)";
+    case 4:
+      return "exit status 4: rendering failed";
+    default:
+      return "exit status " + std::to_string(status);
+  }
+}
+
+RunOutput RunOne(const PreparedCase& c) {
+  RunOutput out;
+  std::error_code ec;
+  fs::remove_all(fs::path(c.dir) / "failures", ec);  // plots of an earlier run
+  const auto wall0 = std::chrono::steady_clock::now();
+  out.status = RunScenarioCommand(*c.scenario, {c.dir, /*quiet=*/true, /*video=*/false});
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (out.status != 0) return out;
+  try {
+    out.summary = regress::ReadSummaryNumbers(c.dir + "/summary.json");
+    if (c.spec->golden)
+      out.series = regress::ReadSeriesCsv(c.dir + "/timeseries.csv", c.spec->golden->columns);
+  } catch (const SuiteError& e) {
+    out.read_error = e.what();
+  }
+  return out;
+}
+
+// Runs every case on a pool of `jobs` threads; a line per finished case on stderr.
+std::vector<RunOutput> RunAll(const std::vector<PreparedCase>& cases, int jobs) {
+  std::vector<RunOutput> outputs(cases.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  std::size_t done = 0;
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < cases.size(); i = next++) {
+      outputs[i] = RunOne(cases[i]);
+      const std::lock_guard<std::mutex> lock(print);
+      ++done;
+      std::cerr << "regress: [" << done << "/" << cases.size() << "] " << cases[i].spec->name
+                << ": " << (outputs[i].status == 0 ? "ran" : RunFailureText(outputs[i].status))
+                << " in " << Seconds(outputs[i].wall_time_s) << "\n";
+    }
+  };
+  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(cases.size())));
+  std::vector<std::thread> pool;
+  for (int k = 0; k < n; ++k) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  return outputs;
+}
+
+// The scenario path relative to the suite's folder, as the suite names it.
+std::string ScenarioAsWritten(const SuiteSpec& suite, const CaseSpec& c) {
+  std::error_code ec;
+  const fs::path dir = fs::absolute(fs::path(suite.path), ec).parent_path();
+  const fs::path rel = fs::absolute(c.scenario_path, ec).lexically_relative(dir);
+  return rel.empty() ? c.scenario_path : rel.generic_string();
+}
+
+std::string GoldenText(const SuiteSpec& suite, const CaseSpec& c, const regress::SeriesTable& run,
+                       regress::SeriesTable* parsed) {
+  regress::SeriesTable g =
+      regress::DecimateForGolden(run, c.golden->columns, c.golden->rate_hz, c.name);
+  std::string sets;
+  for (const auto& s : c.sets) sets += " --set " + s;
+  g.comments = {
+      "ahcsim regress golden series: case " + c.name + " of " +
+          fs::path(suite.path).filename().string(),
+      "scenario " + ScenarioAsWritten(suite, c) + sets,
+      FormatNumber(c.golden->rate_hz) +
+          " Hz, linearly interpolated from the run's timeseries.csv; 10 significant digits",
+      "written by `ahcsim regress --update` (" + Versions() + "); do not edit by hand"};
+  const std::string text = regress::FormatGoldenCsv(g);
+  *parsed = regress::ParseSeriesCsv(text, c.golden->path);
+  return text;
+}
+
+// --update: new expected values and golden files from `outputs`, the diff, then the files.
+// Returns false (message printed) if nothing could be blessed.
+bool Bless(const SuiteSpec& suite, const std::vector<PreparedCase>& cases,
+           const std::vector<RunOutput>& outputs, regress::ExpectedValues* expected,
+           std::vector<std::optional<regress::SeriesTable>>* goldens, bool* bad_input) {
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (outputs[i].status != 0 || !outputs[i].read_error.empty()) {
+      std::cerr << "ahcsim: regress --update: case " << cases[i].spec->name << ": "
+                << (outputs[i].status != 0 ? RunFailureText(outputs[i].status)
+                                           : outputs[i].read_error)
+                << "; nothing was updated\n";
+      return false;
+    }
+  regress::ExpectedValues after;
+  for (const auto& [name, values] : *expected)  // cases not run this time keep their values
+    for (const auto& c : suite.cases)
+      if (c.name == name) after[name] = values;
+  std::vector<std::pair<std::string, std::string>> files;  // path, text
+  std::string golden_diff;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const CaseSpec& c = *cases[i].spec;
+    std::map<std::string, double> values;
+    for (const auto& metric : regress::MetricsToBless(c)) {
+      const auto v = outputs[i].summary.find(metric);
+      if (v == outputs[i].summary.end()) {
+        std::cerr << "ahcsim: " << suite.path << ":" << c.line << ": case " << c.name
+                  << ": metrics." << metric << ": no such number in summary.json\n";
+        *bad_input = true;
+        return false;
+      }
+      values[metric] = v->second;
+    }
+    if (values.empty())
+      after.erase(c.name);
+    else
+      after[c.name] = values;
+    if (!c.golden) continue;
+    regress::SeriesTable parsed;
+    std::string text;
+    try {
+      text = GoldenText(suite, c, outputs[i].series, &parsed);
+    } catch (const SuiteError& e) {
+      std::cerr << "ahcsim: " << suite.path << ":" << c.line << ": case " << c.name
+                << ": golden.columns: " << e.what() << " in timeseries.csv\n";
+      *bad_input = true;
+      return false;
+    }
+    const regress::SeriesTable* before = (*goldens)[i] ? &*(*goldens)[i] : nullptr;
+    if (!before || ReadText(c.golden->path) != text) {
+      golden_diff += regress::DiffGolden(c.golden->path, before, parsed);
+      files.emplace_back(c.golden->path, text);
+    }
+    (*goldens)[i] = std::move(parsed);
+  }
+  const std::string expected_text = regress::FormatExpectedValues(suite, after, Versions());
+  const std::string expected_diff = regress::DiffExpectedValues(*expected, after);
+  if (ReadText(suite.expected_path) != expected_text)
+    files.emplace_back(suite.expected_path, expected_text);
+
+  std::cout << "regress --update: expected values (" << suite.expected_path << "):\n"
+            << (expected_diff.empty() ? "  no changes\n" : expected_diff);
+  std::cout << "regress --update: golden files:\n"
+            << (golden_diff.empty() ? "  no changes\n" : golden_diff);
+  for (const auto& [path, text] : files) {
+    const fs::path parent = fs::path(path).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) fs::create_directories(parent, ec);
+    try {
+      WriteFileAtomically(path, text);
+    } catch (const std::exception& e) {
+      std::cerr << "ahcsim: regress --update: " << e.what() << "\n";
+      return false;
+    }
+    std::cout << "regress --update: wrote " << path << " (" << text.size() << " bytes)\n";
+  }
+  *expected = std::move(after);
+  return true;
+}
+
+}  // namespace
+
+int RegressCommand(const RegressOptions& options) {
+  if (options.update) {
+    const char* ci = std::getenv("CI");
+    if (ci && *ci) {
+      std::cerr << "ahcsim: regress --update: refused because the CI environment variable is "
+                   "set (CI="
+                << ci << "); bless baselines deliberately on a developer machine\n";
+      return 2;
+    }
+  }
+  SuiteSpec suite;
+  regress::ExpectedValues expected;
+  try {
+    suite = regress::LoadSuite(options.suite_path);
+    expected = regress::LoadExpectedValues(suite.expected_path);
+  } catch (const SuiteError& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 2;
+  }
+  for (const auto& name : options.only_cases) {
+    bool found = false;
+    for (const auto& c : suite.cases) found = found || c.name == name;
+    if (!found) {
+      std::string valid;
+      for (const auto& c : suite.cases) valid += (valid.empty() ? "" : ", ") + c.name;
+      std::cerr << "ahcsim: " << suite.path << ": --case " << name
+                << ": no such case (valid: " << valid << ")\n";
+      return 2;
+    }
+  }
+
+  const std::string out_dir =
+      options.output_dir.empty() ? "renders/regress/" + suite.name : options.output_dir;
+  std::vector<PreparedCase> cases;
+  std::vector<std::optional<regress::SeriesTable>> goldens;
+  for (const auto& c : suite.cases) {
+    if (!options.only_cases.empty() &&
+        std::find(options.only_cases.begin(), options.only_cases.end(), c.name) ==
+            options.only_cases.end())
+      continue;
+    PreparedCase p;
+    p.spec = &c;
+    p.dir = (fs::path(out_dir) / c.name).string();
+    std::vector<std::string> sets = c.sets;
+    // Regression needs the numbers only: no plots, no video.
+    sets.insert(sets.end(), {"output.plots=false", "output.video=false"});
+    try {
+      p.scenario.emplace(LoadScenarioFile(c.scenario_path, sets));
+      if (c.golden && fs::exists(c.golden->path))
+        goldens.emplace_back(regress::ReadSeriesCsv(c.golden->path));
+      else
+        goldens.emplace_back();
+    } catch (const ScenarioError& e) {
+      std::cerr << "ahcsim: " << suite.path << ":" << c.line << ": case " << c.name << ": "
+                << e.what() << "\n";
+      return 2;
+    } catch (const SuiteError& e) {
+      std::cerr << "ahcsim: " << e.what() << "\n";
+      return 2;
+    }
+    cases.push_back(std::move(p));
+  }
+
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const std::vector<RunOutput> outputs = RunAll(cases, jobs);
+
+  if (options.update) {
+    bool bad_input = false;
+    if (!Bless(suite, cases, outputs, &expected, &goldens, &bad_input)) return bad_input ? 2 : 1;
+  }
+
+  std::vector<regress::CaseReport> reports;
+  std::vector<std::vector<OverlayPlotRequest>> plot_requests(cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const CaseSpec& c = *cases[i].spec;
+    const RunOutput& o = outputs[i];
+    regress::CaseReport r;
+    r.name = c.name;
+    r.scenario_path = c.scenario_path;
+    r.sets = c.sets;
+    r.output_dir = cases[i].dir;
+    r.wall_time_s = o.wall_time_s;
+    if (o.status != 0 || !o.read_error.empty()) {
+      const std::string why = o.status != 0 ? RunFailureText(o.status) : o.read_error;
+      r.checks.push_back(regress::RunCheck(o.status != 0 ? o.status : 1, why));
+      const auto skipped = regress::SkippedChecks(c, "not evaluated: the run failed");
+      r.checks.insert(r.checks.end(), skipped.begin(), skipped.end());
+      reports.push_back(std::move(r));
+      continue;
+    }
+    r.checks.push_back(regress::RunCheck(0, ""));
+    const auto e = expected.find(c.name);
+    regress::CaseData data;
+    data.summary = &o.summary;
+    data.run = &o.series;
+    data.golden = goldens[i] ? &*goldens[i] : nullptr;
+    data.expected = e != expected.end() ? &e->second : nullptr;
+    const auto checks = regress::EvaluateCase(suite, c, data);
+    r.checks.insert(r.checks.end(), checks.begin(), checks.end());
+    for (const auto& check : checks) {
+      if (!check.series || check.status != regress::CheckStatus::kFail || !check.difference ||
+          check.difference->samples == 0 || r.plots.count(check.subject))
+        continue;
+      r.plots[check.subject] =
+          (fs::path(cases[i].dir) / "failures" / (check.subject + ".png")).string();
+      plot_requests[i].push_back({c.name, check.subject, data.golden, &o.series, c.golden->start_s,
+                                  check.difference->worst_time_s});
+    }
+    reports.push_back(std::move(r));
+  }
+
+  // Plots on this thread, after the runs: one GL context, made here.
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (plot_requests[i].empty()) continue;
+    try {
+      WriteOverlayPlots(plot_requests[i], (fs::path(cases[i].dir) / "failures").string());
+    } catch (const RenderError& e) {
+      std::cerr << "ahcsim: regress: case " << cases[i].spec->name
+                << ": cannot draw the overlay plots: " << e.what() << "\n";
+      reports[i].plots.clear();
+    }
+  }
+
+  const regress::Tally tally = regress::Count(reports);
+  std::cout << regress::FormatTable(reports);
+  const std::string failures = regress::FormatFailures(reports);
+  if (!failures.empty()) std::cout << "\n" << failures;
+  std::cout << "\nregress: " << suite.name << ": " << reports.size() << " cases, " << tally.checks
+            << " checks: " << tally.passed << " passed, " << tally.failed << " failed, "
+            << tally.errors << " errors, " << tally.skipped << " skipped";
+  if (tally.failed_cases > 0) std::cout << " (" << tally.failed_cases << " cases failing)";
+  std::cout << "\n";
+  for (const auto& r : reports)
+    for (const auto& check : r.checks)
+      if (check.bad_input) std::cerr << "ahcsim: " << check.message << "\n";
+
+  if (!options.junit_path.empty()) {
+    const fs::path parent = fs::path(options.junit_path).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) fs::create_directories(parent, ec);
+    try {
+      WriteFileAtomically(options.junit_path,
+                          regress::FormatJUnit(suite.name, regress::ToJUnit(suite.name, reports)));
+    } catch (const std::exception& e) {
+      std::cerr << "ahcsim: regress: --junit: " << e.what() << "\n";
+      return 2;
+    }
+    std::cout << "regress: JUnit report: " << fs::absolute(options.junit_path).string() << "\n";
+  }
+  if (tally.bad_input) return 2;
+  return tally.failed + tally.errors > 0 ? 1 : 0;
+}
+
+}  // namespace ahcsim

@@ -124,6 +124,7 @@ std::vector<RunOutput> RunAll(const std::vector<PreparedCase>& cases, int jobs) 
 
 // The scenario path relative to the suite's folder, as the suite names it.
 std::string ScenarioAsWritten(const SuiteSpec& suite, const CaseSpec& c) {
+  if (fs::path(c.scenario_path).is_absolute()) return c.scenario_path;
   std::error_code ec;
   const fs::path dir = fs::absolute(fs::path(suite.path), ec).parent_path();
   const fs::path rel = fs::absolute(c.scenario_path, ec).lexically_relative(dir);
@@ -197,7 +198,8 @@ bool Bless(const SuiteSpec& suite, const std::vector<PreparedCase>& cases,
     }
     const regress::SeriesTable* before = (*goldens)[i] ? &*(*goldens)[i] : nullptr;
     if (!before || ReadText(c.golden->path) != text) {
-      golden_diff += regress::DiffGolden(c.golden->path, before, parsed);
+      const std::string diff = regress::DiffGolden(c.golden->path, before, parsed);
+      golden_diff += diff.empty() ? "  " + c.golden->path + ": header comment only\n" : diff;
       files.emplace_back(c.golden->path, text);
     }
     (*goldens)[i] = std::move(parsed);

@@ -245,6 +245,24 @@ void MergeEntries(std::vector<Entry>* base, const std::vector<Entry>& over, Name
   }
 }
 
+// A case's entry for `m` replaces the defaults for m and, if m is a group ("event_counts"), for
+// every metric inside it; new metrics go last.
+void MergeMetrics(std::vector<MetricEntry>* base, const std::vector<MetricEntry>& over) {
+  for (const MetricEntry& e : over) {
+    const auto covered = [&](const MetricEntry& b) {
+      return b.metric == e.metric || b.metric.rfind(e.metric + ".", 0) == 0;
+    };
+    const auto first = std::find_if(base->begin(), base->end(), covered);
+    if (first == base->end()) {
+      base->push_back(e);
+      continue;
+    }
+    const auto at = first - base->begin();
+    base->erase(std::remove_if(base->begin(), base->end(), covered), base->end());
+    base->insert(base->begin() + at, e);
+  }
+}
+
 std::string Resolve(const std::string& suite_path, const std::string& relative) {
   const fs::path dir = fs::path(suite_path).parent_path();
   return (dir / relative).lexically_normal().string();
@@ -293,7 +311,7 @@ CaseSpec ParseCase(const Reader& r, const toml::table& t, const std::string& key
   if (const toml::node* n = t.get("metrics")) {
     std::vector<MetricEntry> own;
     ParseMetricTable(r, *r.Table(n, key + ".metrics"), "", key + ".metrics", &own);
-    MergeEntries(&metrics, own, [](const MetricEntry& e) { return e.metric; });
+    MergeMetrics(&metrics, own);
   }
   for (const auto& e : metrics) c.metrics.insert(c.metrics.end(), e.checks.begin(), e.checks.end());
 

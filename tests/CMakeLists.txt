@@ -12,3 +12,11 @@ target_compile_definitions(ahcsim_tests PRIVATE
 add_dependencies(ahcsim_tests ahcsim)
 gtest_discover_tests(ahcsim_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600)
+
+# ahcsim's physics regression suite through `ahcsim regress` (docs/regress.md). The command
+# prints the path of its JUnit report, the artifact CI publishes.
+add_test(NAME regress_suite
+         COMMAND $<TARGET_FILE:ahcsim> regress tests/regression/suite.toml -j 2
+                 --junit ${CMAKE_BINARY_DIR}/regress-junit.xml -o ${CMAKE_BINARY_DIR}/regress
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(regress_suite PROPERTIES TIMEOUT 600)

@@ -6,10 +6,22 @@
 #include "plugins/hydraulic/cylinder_model.h"
 #include "plugins/hydraulic/friction.h"
 #include "plugins/hydraulic/gas_spring.h"
+#include "plugins/hydraulic/timestep_limit.h"
 
 namespace ahcsim::hydraulic {
 
 namespace {
+
+// The model's slide joints, for messages: "stroke, vessel_heave".
+std::string SlideJointNames(const mjModel* m) {
+  std::string names;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_SLIDE) continue;
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    if (name) names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  return names.empty() ? "the model has no slide joint" : "a slide joint: " + names;
+}
 
 NumericAttribute Positive(std::string key, std::string unit, double def, double max,
                           std::string description) {
@@ -43,6 +55,7 @@ class CylinderInstance final : public PluginInstance {
   int InputIndex(const std::string& name) const override {
     return name == "spool_command" ? kStateCommand : -1;
   }
+  std::string TimestepProblem(const mjModel* m, const mjData* d, double dt_s) const override;
 
  private:
   AxialForces Forces(const mjModel* m, const mjData* d, std::span<const mjtNum> state) const;
@@ -68,22 +81,30 @@ CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
   const std::string& joint = c.Text("joint");
   joint_id_ = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
   if (joint_id_ < 0)
-    throw ConfigError(name_ + ":joint: no joint named '" + joint + "' in the model");
+    throw PluginConfigError(name_, "joint",
+                            "no joint named '" + joint + "' in the model (valid: " +
+                                SlideJointNames(m) + ")");
   if (m->jnt_type[joint_id_] != mjJNT_SLIDE)
-    throw ConfigError(name_ + ":joint: joint '" + joint + "' must be a slide joint");
+    throw PluginConfigError(name_, "joint",
+                            "joint '" + joint + "' must be a slide joint (valid: " +
+                                SlideJointNames(m) + ")");
   qpos_adr_ = m->jnt_qposadr[joint_id_];
   dof_adr_ = m->jnt_dofadr[joint_id_];
   const std::string& payload = c.Text("payload_body");
   if (payload != "none") {
     payload_body_ = mj_name2id(m, mjOBJ_BODY, payload.c_str());
     if (payload_body_ < 0)
-      throw ConfigError(name_ + ":payload_body: no body named '" + payload + "' in the model");
+      throw PluginConfigError(name_, "payload_body",
+                              "no body named '" + payload + "' in the model (valid: a body name, "
+                              "or none)");
   }
   cyl_.A_i_m2 = c.Number("A_i_m2");
   cyl_.A_o_m2 = c.Number("A_o_m2");
   if (cyl_.A_o_m2 >= cyl_.A_i_m2)
-    throw ConfigError(name_ + ":A_o_m2: " + FormatNumber(cyl_.A_o_m2) +
-                      " must be below A_i_m2 = " + FormatNumber(cyl_.A_i_m2));
+    throw PluginConfigError(name_, "A_o_m2",
+                            FormatNumber(cyl_.A_o_m2) + " must be below A_i_m2 = " +
+                                FormatNumber(cyl_.A_i_m2) + " (valid: (0, " +
+                                FormatNumber(cyl_.A_i_m2) + "))");
   cyl_.stroke_m = c.Number("stroke_m");
   cyl_.V_i_dead_m3 = c.Number("V_i_dead_m3");
   cyl_.V_o_dead_m3 = c.Number("V_o_dead_m3");
@@ -92,8 +113,10 @@ CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
   cyl_.valve = {c.Number("P_s_Pa"), c.Number("P_t_Pa"), c.Number("k_v"),
                 c.Number("valve_laminar_dp_Pa")};
   if (cyl_.valve.P_t_Pa >= cyl_.valve.P_s_Pa)
-    throw ConfigError(name_ + ":P_t_Pa: " + FormatNumber(cyl_.valve.P_t_Pa) +
-                      " must be below P_s_Pa = " + FormatNumber(cyl_.valve.P_s_Pa));
+    throw PluginConfigError(name_, "P_t_Pa",
+                            FormatNumber(cyl_.valve.P_t_Pa) + " must be below P_s_Pa = " +
+                                FormatNumber(cyl_.valve.P_s_Pa) + " (valid: [0, " +
+                                FormatNumber(cyl_.valve.P_s_Pa) + "))");
   cyl_.valve_enabled = c.Number("valve_enabled") > 0.5;
   const std::string& spool = c.Text("spool_dynamics");
   cyl_.spool = spool == "none"          ? SpoolDynamics::kNone
@@ -122,15 +145,16 @@ CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
   drag_d_r_N_s_per_m_ = c.Number("d_r_N_s_per_m");
   displaced_volume_m3_ = c.Number("displaced_volume_m3");
   if ((drag_enabled_ || displaced_volume_m3_ > 0) && payload_body_ < 0)
-    throw ConfigError(name_ + ":payload_body: drag and buoyancy need a payload body");
+    throw PluginConfigError(name_, "payload_body", "drag and buoyancy need a payload body");
 
   gas_enabled_ = c.Number("gas_enabled") > 0.5;
   gas_ = {c.Number("gas_precharge_Pa"), c.Number("gas_area_m2"), c.Number("gas_volume_m3"),
           c.Number("gas_polytropic_n")};
   if (gas_enabled_ && gas_.volume_m3 <= gas_.area_m2 * 0.5 * cyl_.stroke_m)
-    throw ConfigError(name_ + ":gas_volume_m3: " + FormatNumber(gas_.volume_m3) +
-                      " must exceed gas_area_m2·stroke_m/2 = " +
-                      FormatNumber(gas_.area_m2 * 0.5 * cyl_.stroke_m));
+    throw PluginConfigError(name_, "gas_volume_m3",
+                            FormatNumber(gas_.volume_m3) + " must exceed gas_area_m2·stroke_m/2 = " +
+                                FormatNumber(gas_.area_m2 * 0.5 * cyl_.stroke_m) + " (valid: (" +
+                                FormatNumber(gas_.area_m2 * 0.5 * cyl_.stroke_m) + ", 1000])");
   if (gas_enabled_ && gas_.precharge_Pa == 0.0 && payload_body_ >= 0) {
     // Auto-size: carry the payload's submerged weight at mid-stroke, p0 = W_sub / A_g.
     const mjtNum* g = m->opt.gravity;
@@ -184,6 +208,12 @@ AxialForces CylinderInstance::Forces(const mjModel* m, const mjData* d,
       f.end_stop_N = std::max(0.0, -end_stop_stiffness_ * (x + half) - end_stop_damping_ * v);
   }
   return f;
+}
+
+// (stroke at t = 0, the joint's generalised inertia M_jj, dt) => "" or why dt is too coarse.
+std::string CylinderInstance::TimestepProblem(const mjModel* m, const mjData* d,
+                                              double dt_s) const {
+  return hydraulic::TimestepProblem(cyl_, Stroke(d), d->qM[m->dof_Madr[dof_adr_]], dt_s);
 }
 
 // (qpos, qvel, P_i, P_o) => qfrc_applied along the cylinder joint.

@@ -19,13 +19,23 @@ namespace ahcsim {
 
 namespace {
 
+// A factory's "field: problem" (or "<owner>: field = ..." from pid and dob_ancc) under the
+// scenario key: prefix + field, and controller.nominal.* for the nominal-model fields.
+std::string UnderScenarioKey(const std::string& prefix, std::string what) {
+  const std::string section = prefix.substr(0, prefix.size() - 1);  // without the final '.'
+  const std::string owner = section.substr(section.rfind('.') + 1) + ": ";
+  if (what.rfind(owner, 0) == 0) what.erase(0, owner.size());
+  if (what.rfind("nominal.", 0) == 0) return "controller." + what;
+  return prefix + what;
+}
+
 // Runs a factory and turns its std::invalid_argument ("field: problem") into a scenario error.
 template <typename F>
 auto Checked(const Scenario& s, const std::string& prefix, F&& make) {
   try {
     return make();
   } catch (const std::invalid_argument& e) {
-    throw ScenarioError(s.source_file() + ": " + prefix + e.what());
+    throw ScenarioError(s.source_file() + ": " + UnderScenarioKey(prefix, e.what()));
   }
 }
 

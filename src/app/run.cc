@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "app/build.h"
+#include "app/input_errors.h"
 #include "cosim/simulation.h"
 #include "io/atomic_file.h"
 #include "io/csv_writer.h"
@@ -156,10 +157,14 @@ RenderSettings BuildRenderSettings(const Scenario& s, const Simulation& sim) {
 // Builds the run's simulation; on bad input prints the one-line message and returns null.
 std::unique_ptr<Simulation> MakeSimulationOrReport(const Scenario& scenario,
                                                    const PluginRegistry& registry) {
+  SimulationConfig config;
   try {
-    return std::make_unique<Simulation>(registry, BuildSimulationConfig(scenario));
+    config = BuildSimulationConfig(scenario);
+    return std::make_unique<Simulation>(registry, config);
   } catch (const ScenarioError& e) {
     std::cerr << "ahcsim: " << e.what() << "\n";
+  } catch (const PluginConfigError& e) {
+    std::cerr << "ahcsim: " << DescribePluginConfigError(scenario, config, e) << "\n";
   } catch (const ConfigError& e) {
     std::cerr << "ahcsim: " << scenario.source_file() << ": " << e.what() << "\n";
   }
@@ -220,7 +225,8 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
     return 2;
   }
   CsvWriter csv(dir + "/timeseries.csv", CsvColumns(*sim));
-  MetricsAccumulator metrics(*sim, scenario.Number("metrics.settle_s"), 1.0);
+  MetricsAccumulator metrics(*sim, scenario.Number("metrics.settle_s"), 1.0,
+                             scenario.Number("metrics.burst_pressure_Pa"));
   std::optional<RunPlots> plots;
   if (want_plots) plots.emplace(*sim, duration);
   // Video: frames at t = j/fps, rendered from a copy of the state (the run is unaffected).
@@ -316,8 +322,7 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
     events.push_back({{"time_s", e.time_s}, {"type", e.type}, {"detail", e.detail}});
   j["events"] = events;
   Json counts = Json::object();
-  for (const char* type :
-       {"end_stop", "relief", "cavitation", "slack_line", "snap_load", "divergence"})
+  for (const char* type : MetricsAccumulator::kEventTypes)
     counts[type] =
         metrics.event_count(type) + (std::string(type) == "divergence" && !failure.empty());
   j["event_counts"] = counts;

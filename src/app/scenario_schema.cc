@@ -210,6 +210,8 @@ ScenarioSchema BuildScenarioSchema(const PluginSpec& cylinder_spec) {
   AddPlant(s, cylinder_spec);
   AddCrane(s);
   s.Add(Number("metrics.settle_s", "s", 20, 0, 1e6, "metrics ignore t < settle"));
+  s.Add(Positive("metrics.burst_pressure_Pa", "Pa", 84e6, 1e9,
+                 "a chamber above this is a pressure_bound event (4 x the 21 MPa supply)"));
   s.Add(Positive("output.rate_hz", "Hz", 100, 1e5, "time-series output rate"));
   s.Add(Flag("output.plots", true,
              "write DIR/plots/*.png (heave, tracking error, pressures, valve)"));

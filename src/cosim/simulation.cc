@@ -2,7 +2,10 @@
 
 #include <array>
 #include <cmath>
+#include <cctype>
 #include <filesystem>
+#include <fstream>
+#include <string_view>
 #include <mutex>
 
 namespace ahcsim {
@@ -17,21 +20,62 @@ void ThrowMujocoError(const char* msg) {
   throw ConfigError(std::string("MuJoCo: ") + msg);
 }
 
+// mju_user_warning is one process-wide hook; the text is kept per thread, so runs in parallel
+// threads never see each other's warnings.
+thread_local std::string last_mujoco_warning;
+
+void KeepMujocoWarning(const char* msg) {
+  last_mujoco_warning = msg ? msg : "";
+}
+
+// MuJoCo's messages span lines (element, line number); keep them on one line.
+std::string OneLine(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  for (char& c : text)
+    if (c == '\n') c = ' ';
+  return text;
+}
+
 mjModel* LoadModel(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError("run.model: " + path + ": is a folder, expected an MJCF (.xml) file");
+  if (!std::filesystem::exists(path, ec))
     throw ConfigError("run.model: " + path + ": no such model file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ConfigError("run.model: " + path + ": not a regular file, expected an MJCF (.xml) file");
   char error[1024] = "";
+  ClearMujocoWarning();
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  if (!m) {
-    // MuJoCo's message spans lines (element, line number); keep it on one line.
-    std::string text = error[0] ? error : "cannot load model";
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    for (char& c : text)
-      if (c == '\n') c = ' ';
-    throw ConfigError("run.model: " + path + ": " + text);
-  }
+  if (!m) throw ConfigError("run.model: " + path + ": " + OneLine(error[0] ? error : "cannot load"));
   return m;
+}
+
+// The first line of an MJCF file with a NaN in an attribute value ("nan", "-NaN"), or 0.
+int FirstNanLine(const std::string& path) {
+  std::ifstream in(path);
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    for (auto& c : line) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (auto at = line.find("nan"); at != std::string::npos; at = line.find("nan", at + 1)) {
+      const char before = at > 0 ? line[at - 1] : ' ';
+      const char after = at + 3 < line.size() ? line[at + 3] : ' ';
+      if (std::string_view("\" \t+-").find(before) != std::string_view::npos &&
+          std::string_view("\" \t").find(after) != std::string_view::npos)
+        return number;
+    }
+  }
+  return 0;
+}
+
+// MuJoCo's compiler warns (and goes on) about e.g. "XML contains a 'NaN'": the model is not
+// what was meant, so it is refused, once the plugin binding has had the chance to name the key.
+void RefuseLoadWarning(const std::string& path, const std::string& warning) {
+  if (warning.empty()) return;
+  const int line = warning.find("NaN") != std::string::npos ? FirstNanLine(path) : 0;
+  throw ConfigError("run.model: " + path + ": MuJoCo: " + OneLine(warning) +
+                    (line > 0 ? " (line " + std::to_string(line) + ")" : ""));
 }
 
 int IndexOf(const std::vector<SignalSpec>& specs, const std::string& name) {
@@ -44,7 +88,18 @@ int IndexOf(const std::vector<SignalSpec>& specs, const std::string& name) {
 
 void InstallMujocoErrorHandler() {
   static std::once_flag once;
-  std::call_once(once, [] { mju_user_error = ThrowMujocoError; });
+  std::call_once(once, [] {
+    mju_user_error = ThrowMujocoError;
+    mju_user_warning = KeepMujocoWarning;
+  });
+}
+
+std::string LastMujocoWarning() {
+  return last_mujoco_warning;
+}
+
+void ClearMujocoWarning() {
+  last_mujoco_warning.clear();
 }
 
 Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
@@ -53,6 +108,7 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
   if (!config_.heave && !config_.crane) throw ConfigError("simulation: no vessel motion");
   if (!config_.controller) throw ConfigError("simulation: no controller");
   model_ = LoadModel(config_.model_path);
+  const std::string load_warning = LastMujocoWarning();
   try {
     model_->opt.timestep = config_.timestep_s;
     if (!config_.payload_weight) mju_zero3(model_->opt.gravity);
@@ -96,7 +152,11 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
       vessel_ = std::make_unique<PrescribedVessel>(model_,
                                                    std::vector<std::string>{config_.vessel_joint});
     }
-    sensors_ = std::make_unique<SensorLayer>(config_.sensors, config_.timestep_s);
+    try {
+      sensors_ = std::make_unique<SensorLayer>(config_.sensors, config_.timestep_s);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(e.what());  // "sensors.<name>.<key> = <value>: must be ..."
+    }
     controller_adr_ = 0;
     sensor_adr_ = config_.controller->state_size();
     coupling_adr_ = sensor_adr_ + sensors_->state_size();
@@ -108,6 +168,7 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
     if (cylinder_index_ == plugins_.size())
       throw ConfigError(config_.model_path + ": no plugin instance named '" +
                         config_.cylinder_instance + "'");
+    RefuseLoadWarning(config_.model_path, load_warning);
     const auto& specs = plugin_signal_specs();
     if (specs.size() > kMaxSignals) throw ConfigError("plugin publishes too many signals");
     sig_x_p_ = signal_index("x_p_m");
@@ -120,13 +181,28 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
       tip_z0_m_ = scratch->site_xpos[3 * tip_site_ + 2];
       mj_deleteData(scratch);
     }
+    {
+      mjData* scratch = MakeData();  // the stroke and the joint inertia at t = 0
+      std::string problem;
+      for (const auto& p : plugins_) {
+        problem = p.impl->TimestepProblem(model_, scratch, config_.timestep_s);
+        if (!problem.empty()) {
+          problem = "run.timestep_s: " + FormatNumber(config_.timestep_s) +
+                    " s is too coarse for " + p.name + ": " + problem;
+          break;
+        }
+      }
+      mj_deleteData(scratch);
+      if (!problem.empty()) throw ConfigError(problem);
+    }
     const double steps_per_sample = 1.0 / (config_.controller_rate_hz * config_.timestep_s);
     controller_period_steps_ = static_cast<int>(std::lround(steps_per_sample));
     if (controller_period_steps_ < 1 ||
         std::abs(steps_per_sample - controller_period_steps_) > 1e-9)
       throw ConfigError("controller.rate_hz: " + FormatNumber(config_.controller_rate_hz) +
                         " Hz must divide the step rate " + FormatNumber(1.0 / config_.timestep_s) +
-                        " Hz into a whole number of steps");
+                        " Hz into a whole number of steps (valid: " +
+                        FormatNumber(1.0 / config_.timestep_s) + " Hz / n for a whole n >= 1)");
   } catch (...) {
     mj_deleteModel(model_);
     throw;
@@ -311,24 +387,29 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
   mj_step2(model_, d);
   for (const auto& p : plugins_) p.impl->Advance(model_, d, p.State(d), dt);
   if (coupling_) coupling_->AfterStep(model_, d, CouplingState(d));
-  CheckState(d);
+  if (record)
+    for (int w = 0; w < mjNWARNING; ++w) record->mujoco_warnings[w] = d->warning[w].number;
+  CheckState(d, t + dt);
 }
 
-void Simulation::CheckState(const mjData* d) const {
+void Simulation::CheckState(const mjData* d, double t_s) const {
   for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC})
-    if (d->warning[w].number > 0)
-      throw DivergenceError(d->time, "MuJoCo reported a bad qpos/qvel/qacc and reset the state");
+    if (d->warning[w].number > 0) {
+      const std::string text = LastMujocoWarning();
+      throw DivergenceError(t_s, "MuJoCo reported a bad qpos/qvel/qacc and reset the state" +
+                                         (text.empty() ? "" : " (" + OneLine(text) + ")"));
+    }
   for (int i = 0; i < model_->nq; ++i)
-    if (!std::isfinite(d->qpos[i])) throw DivergenceError(d->time, "non-finite qpos");
+    if (!std::isfinite(d->qpos[i])) throw DivergenceError(t_s, "non-finite qpos");
   for (int i = 0; i < model_->nv; ++i)
-    if (!std::isfinite(d->qvel[i])) throw DivergenceError(d->time, "non-finite qvel");
+    if (!std::isfinite(d->qvel[i])) throw DivergenceError(t_s, "non-finite qvel");
   for (int i = 0; i < model_->nuserdata; ++i)
     if (!std::isfinite(d->userdata[i]))
-      throw DivergenceError(d->time, "non-finite plugin, sensor or controller state");
+      throw DivergenceError(t_s, "non-finite plugin, sensor or controller state");
   const auto s = cylinder().State(d);
   for (int idx : {0, 1})
     if (std::abs(s[idx]) > kPressureBound_Pa)
-      throw DivergenceError(d->time, std::string(idx == 0 ? "P_i" : "P_o") + " = " +
+      throw DivergenceError(t_s, std::string(idx == 0 ? "P_i" : "P_o") + " = " +
                                          FormatNumber(s[idx]) + " Pa is beyond 1e9 Pa");
 }
 

@@ -7,6 +7,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -61,7 +62,7 @@ struct SimulationConfig {
 class DivergenceError : public std::runtime_error {
  public:
   DivergenceError(double time_s, const std::string& cause)
-      : std::runtime_error("diverged at t = " + std::to_string(time_s) + " s: " + cause),
+      : std::runtime_error("diverged at t = " + FormatNumber(time_s) + " s: " + cause),
         time_s_(time_s) {}
   double time_s() const { return time_s_; }
 
@@ -80,6 +81,8 @@ struct StepRecord {
   double command = 0;                  // spool command held this step
   std::vector<double> plugin_signals;  // PluginSpec::signals of the cylinder instance
   std::vector<double> controller_diagnostics;
+  // MuJoCo's warning counters (d->warning[i].number) after the step: a rise is an event.
+  std::array<int, mjNWARNING> mujoco_warnings{};
 };
 
 class Simulation {
@@ -121,7 +124,8 @@ class Simulation {
   // True crane-tip heave (1-DOF: the vessel heave) after kinematics at t.
   HeaveSample TipHeave(const mjData* d, double t, const VesselPose& pose) const;
 
-  void CheckState(const mjData* d) const;
+  // Throws DivergenceError at t_s (the step's end) for a state that cannot be continued.
+  void CheckState(const mjData* d, double t_s) const;
 
   SimulationConfig config_;
   mjModel* model_ = nullptr;
@@ -138,7 +142,12 @@ class Simulation {
   int sig_x_p_ = 0, sig_v_p_ = 0, sig_P_i_ = 0, sig_P_o_ = 0;
 };
 
-// Installs a MuJoCo error handler that throws instead of exiting the process (idempotent).
+// Installs a MuJoCo error handler that throws instead of exiting the process, and a warning
+// handler that keeps the last warning for messages (LastMujocoWarning) instead of printing it
+// and appending to MUJOCO_LOG.TXT in the working folder. Idempotent.
 void InstallMujocoErrorHandler();
+// The text of the last MuJoCo warning raised on this thread, or "".
+std::string LastMujocoWarning();
+void ClearMujocoWarning();
 
 }  // namespace ahcsim

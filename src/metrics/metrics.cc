@@ -5,17 +5,20 @@
 
 namespace ahcsim {
 
-MetricsAccumulator::MetricsAccumulator(const Simulation& sim, double settle_s, double spool_limit)
+MetricsAccumulator::MetricsAccumulator(const Simulation& sim, double settle_s, double spool_limit,
+                                       double burst_pressure_Pa)
     : settle_s_(settle_s),
       spool_limit_(spool_limit),
       dt_s_(sim.timestep_s()),
+      burst_pressure_Pa_(burst_pressure_Pa),
       sig_P_i_(sim.signal_index("P_i_Pa")),
       sig_P_o_(sim.signal_index("P_o_Pa")),
       sig_supply_power_(sim.signal_index("supply_power_W")),
       sig_relief_(sim.signal_index("Q_relief_m3_per_s")),
       sig_anticav_(sim.signal_index("Q_anticav_m3_per_s")),
       sig_end_stop_(sim.signal_index("F_end_stop_N")),
-      sig_x_p_(sim.signal_index("x_p_m")) {}
+      sig_x_p_(sim.signal_index("x_p_m")),
+      sig_v_p_(sim.signal_index("v_p_m_per_s")) {}
 
 std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   for (const auto& [t, n] : counts_)
@@ -37,13 +40,16 @@ void MetricsAccumulator::Onset(bool active, bool* was_active, double t, const ch
 void MetricsAccumulator::Add(const StepRecord& r) {
   const auto& s = r.plugin_signals;
   Onset(s[sig_end_stop_] != 0.0, &in_end_stop_, r.time_s, "end_stop",
-        s[sig_x_p_] > 0 ? "extended stop" : "retracted stop");
+        std::string(s[sig_x_p_] > 0 ? "extended stop" : "retracted stop") + " hit at " +
+            FormatNumber(std::abs(s[sig_v_p_])) + " m/s");
   Onset(s[sig_relief_] > 0.0, &in_relief_, r.time_s, "relief", "relief valve opened");
   Onset(s[sig_anticav_] > 0.0, &in_cavitation_, r.time_s, "cavitation",
         "chamber below makeup pressure; anti-cavitation valve opened");
   Onset(r.line.slack, &in_slack_, r.time_s, "slack_line", "hoist line went slack");
   Onset(r.line.snap, &in_snap_, r.time_s, "snap_load",
         "line tension " + FormatNumber(r.line.max_tension_N) + " N above the snap threshold");
+  CheckPressureBounds(r);
+  CheckMujocoWarnings(r);
   if (r.time_s < settle_s_ - 1e-12) return;
 
   const double payload = r.payload_z_m, tip = r.heave.x_m;
@@ -66,6 +72,43 @@ void MetricsAccumulator::Add(const StepRecord& r) {
   peak_P_ = std::max({peak_P_, s[sig_P_i_], s[sig_P_o_]});
   if (std::abs(r.command) >= spool_limit_ * (1.0 - 1e-9)) ++saturated_;
   energy_J_ += s[sig_supply_power_] * dt_s_;  // ∫ P_s·Q_supply dt
+}
+
+// Pressures are absolute (docs/hydraulics.md): below 0 Pa the oil would be in tension, which a
+// liquid cannot hold; above the burst bound a real circuit would have failed.
+void MetricsAccumulator::CheckPressureBounds(const StepRecord& r) {
+  const double P_i = r.plugin_signals[sig_P_i_], P_o = r.plugin_signals[sig_P_o_];
+  const auto text = [](double P, const char* name, const std::string& bound) {
+    return std::string(name) + " = " + FormatNumber(P) + " Pa, " + bound;
+  };
+  const bool vacuum = std::min(P_i, P_o) < 0.0;
+  Onset(vacuum, &in_vacuum_, r.time_s, "pressure_bound",
+        vacuum ? text(std::min(P_i, P_o), P_i < P_o ? "P_i" : "P_o", "below 0 Pa absolute") : "");
+  const bool burst = std::max(P_i, P_o) > burst_pressure_Pa_;
+  Onset(burst, &in_burst_, r.time_s, "pressure_bound",
+        burst ? text(std::max(P_i, P_o), P_i > P_o ? "P_i" : "P_o",
+                     "above the burst bound " + FormatNumber(burst_pressure_Pa_) + " Pa")
+              : "");
+}
+
+// MuJoCo counts its warnings in mjData; the fatal ones (bad qpos/qvel/qacc) stop the run as a
+// divergence before a record reaches here, the others are events.
+void MetricsAccumulator::CheckMujocoWarnings(const StepRecord& r) {
+  static constexpr const char* kNames[mjNWARNING] = {
+      "near-singular inertia matrix (mjWARN_INERTIA)",
+      "contact buffer full (mjWARN_CONTACTFULL)",
+      "constraint buffer full (mjWARN_CNSTRFULL)",
+      "visual geom buffer full (mjWARN_VGEOMFULL)",
+      "bad qpos (mjWARN_BADQPOS)",
+      "bad qvel (mjWARN_BADQVEL)",
+      "bad qacc (mjWARN_BADQACC)",
+      "bad ctrl (mjWARN_BADCTRL)"};
+  for (int w = 0; w < mjNWARNING; ++w) {
+    // A counter that rises step after step is one event, as for the other onsets.
+    Onset(r.mujoco_warnings[w] > mujoco_warnings_[w], &in_mujoco_warning_[w], r.time_s,
+          "mujoco_warning", kNames[w]);
+    mujoco_warnings_[w] = r.mujoco_warnings[w];
+  }
 }
 
 Metrics MetricsAccumulator::Result() const {

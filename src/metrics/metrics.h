@@ -2,6 +2,7 @@
 // event log (end-stop hits, relief, cavitation makeup, divergence) over the whole run.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@ namespace ahcsim {
 
 struct Event {
   double time_s;
-  std::string type;  // "end_stop", "relief", "cavitation", "divergence"
+  std::string type;  // one of MetricsAccumulator::kEventTypes
   std::string detail;
 };
 
@@ -31,8 +32,11 @@ struct Metrics {
 
 class MetricsAccumulator {
  public:
-  // `spool_limit` decides when a command counts as saturated.
-  MetricsAccumulator(const Simulation& sim, double settle_s, double spool_limit);
+  // `spool_limit` decides when a command counts as saturated. A chamber pressure below 0 Pa
+  // absolute or above `burst_pressure_Pa` is a "pressure_bound" event (the default is the
+  // scenario key metrics.burst_pressure_Pa's: 4 × the 21 MPa supply, docs/robustness.md).
+  MetricsAccumulator(const Simulation& sim, double settle_s, double spool_limit,
+                     double burst_pressure_Pa = 84e6);
   // Called for every macro step with that step's record.
   void Add(const StepRecord& r);
   void AddEvent(Event e) { events_.push_back(std::move(e)); }
@@ -42,14 +46,24 @@ class MetricsAccumulator {
   std::int64_t event_count(const std::string& type) const;
 
   static constexpr int kMaxEventsPerType = 50;
+  // Every event type, in the order summary.json's event_counts lists them.
+  static constexpr const char* kEventTypes[] = {
+      "end_stop",  "relief",         "cavitation",     "slack_line",
+      "snap_load", "pressure_bound", "mujoco_warning", "divergence"};
 
  private:
   void Onset(bool active, bool* was_active, double t, const char* type, const std::string& detail);
 
-  double settle_s_, spool_limit_, dt_s_;
-  int sig_P_i_, sig_P_o_, sig_supply_power_, sig_relief_, sig_anticav_, sig_end_stop_, sig_x_p_;
+  void CheckPressureBounds(const StepRecord& r);
+  void CheckMujocoWarnings(const StepRecord& r);
+
+  double settle_s_, spool_limit_, dt_s_, burst_pressure_Pa_;
+  int sig_P_i_, sig_P_o_, sig_supply_power_, sig_relief_, sig_anticav_, sig_end_stop_, sig_x_p_,
+      sig_v_p_;
   bool in_end_stop_ = false, in_relief_ = false, in_cavitation_ = false, in_slack_ = false,
-       in_snap_ = false;
+       in_snap_ = false, in_vacuum_ = false, in_burst_ = false;
+  std::array<int, mjNWARNING> mujoco_warnings_{};  // counters seen so far
+  std::array<bool, mjNWARNING> in_mujoco_warning_{};
   std::vector<Event> events_;
   std::vector<std::pair<std::string, std::int64_t>> counts_;
   // Window statistics.

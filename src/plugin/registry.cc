@@ -3,6 +3,8 @@
 #include <cmath>
 #include <set>
 
+#include "io/suggest.h"
+
 namespace ahcsim {
 
 bool NumericAttribute::InRange(double v) const {
@@ -97,15 +99,36 @@ std::map<std::string, RawInstance> ReadCustom(const mjModel* m) {
   return raw;
 }
 
-double ParseOverrideNumber(const std::string& where, const std::string& text) {
+double ParseOverrideNumber(const std::string& instance, const std::string& key,
+                           const std::string& text) {
   try {
     std::size_t used = 0;
     const double v = std::stod(text, &used);
     if (used != text.size()) throw std::invalid_argument(text);
     return v;
   } catch (const std::exception&) {
-    throw ConfigError(where + ": '" + text + "' is not a number");
+    throw PluginConfigError(instance, key, "'" + text + "' is not a number");
   }
+}
+
+// "unknown attribute of <plugin>", with a did-you-mean and the valid keys.
+[[noreturn]] void UnknownAttribute(const std::string& instance, const std::string& key,
+                                   const PluginSpec& spec) {
+  std::vector<std::string> keys;
+  for (const auto& a : spec.numeric_attributes) keys.push_back(a.key);
+  for (const auto& a : spec.text_attributes) keys.push_back(a.key);
+  std::string problem = "unknown attribute of " + spec.name;
+  if (auto hint = Suggest(key, keys)) problem += ", did you mean " + *hint + "?";
+  throw PluginConfigError(instance, key, problem + " (valid: " + ValidKeys(spec) + ")");
+}
+
+// A value given in the wrong MJCF element: <numeric> for a text attribute or the reverse.
+[[noreturn]] void WrongElement(const std::string& instance, const std::string& key,
+                               const char* given, const char* expected) {
+  throw PluginConfigError(instance, key,
+                          std::string("given as <") + given + ">, but it is a " + expected +
+                              " attribute (write <" + expected + " name=\"" + instance + ":" +
+                              key + "\" data=\"...\"/>)");
 }
 
 InstanceConfig Validate(const std::string& instance, const PluginSpec& spec, RawInstance raw,
@@ -113,34 +136,39 @@ InstanceConfig Validate(const std::string& instance, const PluginSpec& spec, Raw
   for (const auto& [full, value] : overrides) {
     std::string inst, key;
     if (!SplitBinding(full, &inst, &key) || inst != instance) continue;
-    if (spec.FindNumeric(key))
-      raw.numeric[key] = {ParseOverrideNumber(full, value)};
-    else if (spec.FindText(key))
+    if (spec.FindNumeric(key)) {
+      raw.numeric[key] = {ParseOverrideNumber(instance, key, value)};
+      raw.text.erase(key);
+    } else if (spec.FindText(key)) {
       raw.text[key] = value;
-    else
-      throw ConfigError(full + ": unknown attribute of " + spec.name +
-                        " (valid: " + ValidKeys(spec) + ")");
+      raw.numeric.erase(key);
+    } else {
+      UnknownAttribute(instance, key, spec);
+    }
   }
   std::map<std::string, double> numeric;
   std::map<std::string, std::string> text;
   for (const auto& [key, values] : raw.numeric) {
     const NumericAttribute* attr = spec.FindNumeric(key);
-    if (!attr)
-      throw ConfigError(instance + ":" + key + ": unknown attribute of " + spec.name +
-                        " (valid: " + ValidKeys(spec) + ")");
+    if (!attr && spec.FindText(key)) WrongElement(instance, key, "numeric", "text");
+    if (!attr) UnknownAttribute(instance, key, spec);
     if (values.size() != 1)
-      throw ConfigError(instance + ":" + key + ": expects 1 value, got " +
-                        std::to_string(values.size()));
+      throw PluginConfigError(instance, key,
+                              "expects 1 value, got " + std::to_string(values.size()) +
+                                  " (valid: one number in " + attr->RangeText() + ")");
+    if (!std::isfinite(values[0]))
+      throw PluginConfigError(instance, key,
+                              FormatNumber(values[0]) + " is not a finite number (valid: " +
+                                  attr->RangeText() + ")");
     if (!attr->InRange(values[0]))
-      throw ConfigError(instance + ":" + key + ": " + FormatNumber(values[0]) +
-                        " is out of range " + attr->RangeText());
+      throw PluginConfigError(instance, key,
+                              FormatNumber(values[0]) + " is out of range " + attr->RangeText());
     numeric[key] = values[0];
   }
   for (const auto& [key, value] : raw.text) {
     const TextAttribute* attr = spec.FindText(key);
-    if (!attr)
-      throw ConfigError(instance + ":" + key + ": unknown attribute of " + spec.name +
-                        " (valid: " + ValidKeys(spec) + ")");
+    if (!attr && spec.FindNumeric(key)) WrongElement(instance, key, "text", "numeric");
+    if (!attr) UnknownAttribute(instance, key, spec);
     if (!attr->choices.empty()) {
       bool ok = false;
       std::string list;
@@ -148,7 +176,7 @@ InstanceConfig Validate(const std::string& instance, const PluginSpec& spec, Raw
         ok = ok || c == value;
         list += (list.empty() ? "" : ", ") + c;
       }
-      if (!ok) throw ConfigError(instance + ":" + key + ": '" + value + "' is not one of: " + list);
+      if (!ok) throw PluginConfigError(instance, key, "'" + value + "' is not one of: " + list);
     }
     text[key] = value;
   }
@@ -157,8 +185,8 @@ InstanceConfig Validate(const std::string& instance, const PluginSpec& spec, Raw
   for (const auto& attr : spec.text_attributes) {
     if (text.count(attr.key)) continue;
     if (attr.default_value.empty())
-      throw ConfigError(instance + ":" + attr.key + ": required attribute of " + spec.name +
-                        " is missing");
+      throw PluginConfigError(instance, attr.key,
+                              "required attribute of " + spec.name + " is missing");
     text[attr.key] = attr.default_value;
   }
   return InstanceConfig(instance, std::move(numeric), std::move(text));
@@ -173,14 +201,15 @@ std::vector<BoundInstance> BindPlugins(const PluginRegistry& registry, mjModel* 
   int adr = reserved_userdata;
   for (auto& [instance, r] : raw) {
     if (r.plugin_name.empty())
-      throw ConfigError(instance + ":plugin: custom values name instance '" + instance +
-                        "' but no <text name=\"" + instance + ":plugin\"> binds it to a plugin");
+      throw PluginConfigError(instance, "plugin",
+                              "custom values name instance '" + instance + "' but no <text name=\"" +
+                                  instance + ":plugin\"> binds it to a plugin");
     const PluginSpec* spec = registry.Find(r.plugin_name);
     if (!spec) {
       std::string known;
       for (const auto& s : registry.specs()) known += (known.empty() ? "" : ", ") + s.name;
-      throw ConfigError(instance + ":plugin: unknown plugin '" + r.plugin_name +
-                        "' (registered: " + known + ")");
+      throw PluginConfigError(instance, "plugin",
+                              "unknown plugin '" + r.plugin_name + "' (registered: " + known + ")");
     }
     InstanceConfig config = Validate(instance, *spec, std::move(r), overrides);
     BoundInstance b{instance, spec, adr, spec->create(m, config)};
@@ -189,8 +218,10 @@ std::vector<BoundInstance> BindPlugins(const PluginRegistry& registry, mjModel* 
   }
   for (const auto& [full, value] : overrides) {
     std::string inst, key;
-    SplitBinding(full, &inst, &key);
-    if (!raw.count(inst)) throw ConfigError(full + ": no plugin instance named '" + inst + "'");
+    if (!SplitBinding(full, &inst, &key))
+      throw ConfigError(full + ": expected \"<instance>:<attribute>\"");
+    if (!raw.count(inst))
+      throw PluginConfigError(inst, key, "no plugin instance named '" + inst + "' in the model");
   }
   m->nuserdata = adr;
   return bound;

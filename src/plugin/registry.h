@@ -30,6 +30,23 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A refused attribute of one plugin instance; what() is "<instance>:<key>: <problem>". The parts
+// let the caller say where the value came from (the model's <custom> or a scenario override).
+class PluginConfigError : public ConfigError {
+ public:
+  PluginConfigError(std::string instance, std::string key, std::string problem)
+      : ConfigError(instance + ":" + key + ": " + problem),
+        instance_(std::move(instance)),
+        key_(std::move(key)),
+        problem_(std::move(problem)) {}
+  const std::string& instance() const { return instance_; }
+  const std::string& key() const { return key_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string instance_, key_, problem_;
+};
+
 // One numeric attribute: value must lie in the interval (min, max) with open/closed ends.
 struct NumericAttribute {
   std::string key;
@@ -94,6 +111,12 @@ class PluginInstance {
                        std::span<double> out) const = 0;
   // Index of an input slot in the state (e.g. the valve command), or -1.
   virtual int InputIndex(const std::string& input_name) const = 0;
+  // (model, data at t = 0, macro step) => why the step is too coarse for this instance, or ""
+  // when it is fine. Not part of upstream's mjpPlugin; the default accepts every step.
+  virtual std::string TimestepProblem(const mjModel* m, const mjData* d, double dt_s) const {
+    (void)m, (void)d, (void)dt_s;
+    return {};
+  }
 };
 
 struct PluginSpec {

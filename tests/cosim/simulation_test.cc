@@ -89,13 +89,12 @@ TEST(SimulationState, TwoThreadsDoNotInterfere) {
 
 TEST(SimulationState, DivergenceIsReportedNotContinued) {
   const auto registry = ahcsim::MakeDefaultRegistry();
-  // A tiny rod dead volume with the valve wide open and a stiff oil: the explicit coupling at a
-  // 10 ms step goes unstable within the run.
-  const auto sim = MakeSim(
-      registry, {"run.timestep_s=0.01", "controller.open_loop.amplitude=1",
-                 "plant.V_o_dead_m3=1e-7", "plant.V_i_dead_m3=1e-7", "plant.beta_Pa=1e11",
-                 "plant.payload_mass_kg=1", "controller.rate_hz=100", "plant.initial_stroke_m=3.49",
-                 "plant.friction_enabled=0", "plant.drag_enabled=0"});
+  // The valve wide open on a huge flow gain, tiny dead volumes and no relief or makeup valves:
+  // the step passes the load-time check at mid-stroke, but the piston is driven to the end of
+  // its stroke, where the oil spring stiffens without bound and the pressures run away.
+  const auto sim = MakeSim(registry, {"controller.open_loop.amplitude=1", "plant.k_v=1",
+                                      "plant.V_o_dead_m3=1e-7", "plant.V_i_dead_m3=1e-7",
+                                      "plant.relief_enabled=0", "plant.anticav_enabled=0"});
   mjData* d = sim->MakeData();
   EXPECT_THROW(RunSteps(*sim, d, 1000), ahcsim::DivergenceError);
   mj_deleteData(d);

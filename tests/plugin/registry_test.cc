@@ -76,7 +76,8 @@ TEST(Registry, UnknownPluginAndUnboundInstanceAreRefused) {
 TEST(Registry, MissingJointAndBadChoiceAreRefused) {
   EXPECT_EQ(BindError("nojoint", R"(<text name="c:plugin" data="hydraulic.cylinder"/>
       <text name="c:joint" data="nosuch"/>)"),
-            "c:joint: no joint named 'nosuch' in the model");
+            "c:joint: no joint named 'nosuch' in the model (valid: a slide joint: vessel_heave, "
+            "stroke)");
   EXPECT_NE(BindError("choice", std::string(kBinding) +
                                     R"(<text name="ahc_cylinder:spool_dynamics" data="third"/>)")
                 .find("ahc_cylinder:spool_dynamics: 'third' is not one of: none, first_order"),

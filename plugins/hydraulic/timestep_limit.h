@@ -1,0 +1,39 @@
+// When is a macro step too coarse for the hydraulics? Two limits, both checked at load
+// (docs/robustness.md "Time step"):
+//  1. The oil spring against the joint's mass. Forces use the pressures at t and the pressures
+//     are advanced with the piston moving at v(t + dt): a symplectic-Euler pairing, stable for
+//     ω_h·dt < 2 (docs/cosim.md). ω_h·dt must stay at or below kMaxOilSpringPhase = 1, half the
+//     stability limit, where the oscillator's discrete frequency is within 5 % of ω_h
+//     (2·asin(ω_h·dt/2)/dt = 1.047 ω_h at ω_h·dt = 1).
+//     ω_h = √(K_h/m), K_h = β (A_i²/V_i + A_o²/V_o)   (Merritt, Hydraulic Control Systems, §5.2),
+//     at the stroke the run starts from; m is the joint's generalised inertia M_jj.
+//  2. The pressure substeps. The parameter-fixed eigenvalues of the fluid ODE (spool dynamics,
+//     cross-piston leakage β·C_ip/V) must be resolved within max_substeps with λ·h ≤ 2.5, the
+//     largest substep_stiffness_target and just under RK4's real-axis stability bound 2.785.
+//     The valve's own conductance depends on the operating point; its substeps are chosen every
+//     step (ChooseSubsteps), so it does not enter the load-time check.
+#pragma once
+
+#include <string>
+
+#include "plugins/hydraulic/cylinder_model.h"
+
+namespace ahcsim::hydraulic {
+
+inline constexpr double kMaxOilSpringPhase = 1.0;     // ω_h·dt
+inline constexpr double kMaxSubstepStiffness = 2.5;   // λ·h
+
+// (parameters, stroke x_p, generalised mass) => ω_h in rad/s.
+double OilSpringFrequency_rad_per_s(const CylinderParams& p, double x_p_m, double mass_kg);
+
+// (parameters, stroke x_p) => the largest parameter-fixed eigenvalue of the fluid ODE in 1/s:
+// spool dynamics and leakage (the valve's operating-point conductance excluded).
+double FluidParameterEigenvalue_per_s(const CylinderParams& p, double x_p_m);
+
+// The largest macro step both limits allow, in s.
+double MaxStableTimestep_s(const CylinderParams& p, double x_p_m, double mass_kg);
+
+// "" when dt is within both limits; otherwise which limit is crossed, with the valid range.
+std::string TimestepProblem(const CylinderParams& p, double x_p_m, double mass_kg, double dt_s);
+
+}  // namespace ahcsim::hydraulic

@@ -81,13 +81,13 @@ CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
   const std::string& joint = c.Text("joint");
   joint_id_ = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
   if (joint_id_ < 0)
-    throw PluginConfigError(name_, "joint",
-                            "no joint named '" + joint + "' in the model (valid: " +
-                                SlideJointNames(m) + ")");
+    throw PluginConfigError(
+        name_, "joint",
+        "no joint named '" + joint + "' in the model (valid: " + SlideJointNames(m) + ")");
   if (m->jnt_type[joint_id_] != mjJNT_SLIDE)
-    throw PluginConfigError(name_, "joint",
-                            "joint '" + joint + "' must be a slide joint (valid: " +
-                                SlideJointNames(m) + ")");
+    throw PluginConfigError(
+        name_, "joint",
+        "joint '" + joint + "' must be a slide joint (valid: " + SlideJointNames(m) + ")");
   qpos_adr_ = m->jnt_qposadr[joint_id_];
   dof_adr_ = m->jnt_dofadr[joint_id_];
   const std::string& payload = c.Text("payload_body");
@@ -95,16 +95,17 @@ CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
     payload_body_ = mj_name2id(m, mjOBJ_BODY, payload.c_str());
     if (payload_body_ < 0)
       throw PluginConfigError(name_, "payload_body",
-                              "no body named '" + payload + "' in the model (valid: a body name, "
-                              "or none)");
+                              "no body named '" + payload +
+                                  "' in the model (valid: a body name, "
+                                  "or none)");
   }
   cyl_.A_i_m2 = c.Number("A_i_m2");
   cyl_.A_o_m2 = c.Number("A_o_m2");
   if (cyl_.A_o_m2 >= cyl_.A_i_m2)
     throw PluginConfigError(name_, "A_o_m2",
-                            FormatNumber(cyl_.A_o_m2) + " must be below A_i_m2 = " +
-                                FormatNumber(cyl_.A_i_m2) + " (valid: (0, " +
-                                FormatNumber(cyl_.A_i_m2) + "))");
+                            FormatNumber(cyl_.A_o_m2) +
+                                " must be below A_i_m2 = " + FormatNumber(cyl_.A_i_m2) +
+                                " (valid: (0, " + FormatNumber(cyl_.A_i_m2) + "))");
   cyl_.stroke_m = c.Number("stroke_m");
   cyl_.V_i_dead_m3 = c.Number("V_i_dead_m3");
   cyl_.V_o_dead_m3 = c.Number("V_o_dead_m3");
@@ -114,9 +115,9 @@ CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
                 c.Number("valve_laminar_dp_Pa")};
   if (cyl_.valve.P_t_Pa >= cyl_.valve.P_s_Pa)
     throw PluginConfigError(name_, "P_t_Pa",
-                            FormatNumber(cyl_.valve.P_t_Pa) + " must be below P_s_Pa = " +
-                                FormatNumber(cyl_.valve.P_s_Pa) + " (valid: [0, " +
-                                FormatNumber(cyl_.valve.P_s_Pa) + "))");
+                            FormatNumber(cyl_.valve.P_t_Pa) +
+                                " must be below P_s_Pa = " + FormatNumber(cyl_.valve.P_s_Pa) +
+                                " (valid: [0, " + FormatNumber(cyl_.valve.P_s_Pa) + "))");
   cyl_.valve_enabled = c.Number("valve_enabled") > 0.5;
   const std::string& spool = c.Text("spool_dynamics");
   cyl_.spool = spool == "none"          ? SpoolDynamics::kNone
@@ -152,7 +153,8 @@ CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
           c.Number("gas_polytropic_n")};
   if (gas_enabled_ && gas_.volume_m3 <= gas_.area_m2 * 0.5 * cyl_.stroke_m)
     throw PluginConfigError(name_, "gas_volume_m3",
-                            FormatNumber(gas_.volume_m3) + " must exceed gas_area_m2·stroke_m/2 = " +
+                            FormatNumber(gas_.volume_m3) +
+                                " must exceed gas_area_m2·stroke_m/2 = " +
                                 FormatNumber(gas_.area_m2 * 0.5 * cyl_.stroke_m) + " (valid: (" +
                                 FormatNumber(gas_.area_m2 * 0.5 * cyl_.stroke_m) + ", 1000])");
   if (gas_enabled_ && gas_.precharge_Pa == 0.0 && payload_body_ >= 0) {

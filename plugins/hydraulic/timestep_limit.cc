@@ -31,9 +31,8 @@ double FluidParameterEigenvalue_per_s(const CylinderParams& p, double x_p_m) {
 double MaxStableTimestep_s(const CylinderParams& p, double x_p_m, double mass_kg) {
   const double by_spring = kMaxOilSpringPhase / OilSpringFrequency_rad_per_s(p, x_p_m, mass_kg);
   const double lambda = FluidParameterEigenvalue_per_s(p, x_p_m);
-  const double by_substeps =
-      lambda > 0 ? p.max_substeps * kMaxSubstepStiffness / lambda
-                 : std::numeric_limits<double>::infinity();
+  const double by_substeps = lambda > 0 ? p.max_substeps * kMaxSubstepStiffness / lambda
+                                        : std::numeric_limits<double>::infinity();
   return std::min(by_spring, by_substeps);
 }
 
@@ -48,9 +47,9 @@ std::string TimestepProblem(const CylinderParams& p, double x_p_m, double mass_k
            valid;
   const double lambda = FluidParameterEigenvalue_per_s(p, x_p_m);
   if (!(lambda * dt_s <= p.max_substeps * kMaxSubstepStiffness))
-    return "the fluid eigenvalue " + FormatNumber(lambda) + " 1/s needs more than max_substeps = " +
-           std::to_string(p.max_substeps) + " pressure substeps per step (λ·h ≤ " +
-           FormatNumber(kMaxSubstepStiffness) + ")" + valid;
+    return "the fluid eigenvalue " + FormatNumber(lambda) +
+           " 1/s needs more than max_substeps = " + std::to_string(p.max_substeps) +
+           " pressure substeps per step (λ·h ≤ " + FormatNumber(kMaxSubstepStiffness) + ")" + valid;
   return {};
 }
 

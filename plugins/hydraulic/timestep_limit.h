@@ -20,8 +20,8 @@
 
 namespace ahcsim::hydraulic {
 
-inline constexpr double kMaxOilSpringPhase = 1.0;     // ω_h·dt
-inline constexpr double kMaxSubstepStiffness = 2.5;   // λ·h
+inline constexpr double kMaxOilSpringPhase = 1.0;    // ω_h·dt
+inline constexpr double kMaxSubstepStiffness = 2.5;  // λ·h
 
 // (parameters, stroke x_p, generalised mass) => ω_h in rad/s.
 double OilSpringFrequency_rad_per_s(const CylinderParams& p, double x_p_m, double mass_kg);

@@ -1,12 +1,12 @@
 #include "cosim/simulation.h"
 
 #include <array>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <string_view>
 #include <mutex>
+#include <string_view>
 
 namespace ahcsim {
 
@@ -47,7 +47,8 @@ mjModel* LoadModel(const std::string& path) {
   char error[1024] = "";
   ClearMujocoWarning();
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  if (!m) throw ConfigError("run.model: " + path + ": " + OneLine(error[0] ? error : "cannot load"));
+  if (!m)
+    throw ConfigError("run.model: " + path + ": " + OneLine(error[0] ? error : "cannot load"));
   return m;
 }
 
@@ -397,7 +398,7 @@ void Simulation::CheckState(const mjData* d, double t_s) const {
     if (d->warning[w].number > 0) {
       const std::string text = LastMujocoWarning();
       throw DivergenceError(t_s, "MuJoCo reported a bad qpos/qvel/qacc and reset the state" +
-                                         (text.empty() ? "" : " (" + OneLine(text) + ")"));
+                                     (text.empty() ? "" : " (" + OneLine(text) + ")"));
     }
   for (int i = 0; i < model_->nq; ++i)
     if (!std::isfinite(d->qpos[i])) throw DivergenceError(t_s, "non-finite qpos");
@@ -410,7 +411,7 @@ void Simulation::CheckState(const mjData* d, double t_s) const {
   for (int idx : {0, 1})
     if (std::abs(s[idx]) > kPressureBound_Pa)
       throw DivergenceError(t_s, std::string(idx == 0 ? "P_i" : "P_o") + " = " +
-                                         FormatNumber(s[idx]) + " Pa is beyond 1e9 Pa");
+                                     FormatNumber(s[idx]) + " Pa is beyond 1e9 Pa");
 }
 
 }  // namespace ahcsim

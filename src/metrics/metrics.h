@@ -47,9 +47,9 @@ class MetricsAccumulator {
 
   static constexpr int kMaxEventsPerType = 50;
   // Every event type, in the order summary.json's event_counts lists them.
-  static constexpr const char* kEventTypes[] = {
-      "end_stop",  "relief",         "cavitation",     "slack_line",
-      "snap_load", "pressure_bound", "mujoco_warning", "divergence"};
+  static constexpr const char* kEventTypes[] = {"end_stop",       "relief",    "cavitation",
+                                                "slack_line",     "snap_load", "pressure_bound",
+                                                "mujoco_warning", "divergence"};
 
  private:
   void Onset(bool active, bool* was_active, double t, const char* type, const std::string& detail);

@@ -127,8 +127,8 @@ double ParseOverrideNumber(const std::string& instance, const std::string& key,
                                const char* given, const char* expected) {
   throw PluginConfigError(instance, key,
                           std::string("given as <") + given + ">, but it is a " + expected +
-                              " attribute (write <" + expected + " name=\"" + instance + ":" +
-                              key + "\" data=\"...\"/>)");
+                              " attribute (write <" + expected + " name=\"" + instance + ":" + key +
+                              "\" data=\"...\"/>)");
 }
 
 InstanceConfig Validate(const std::string& instance, const PluginSpec& spec, RawInstance raw,
@@ -157,9 +157,9 @@ InstanceConfig Validate(const std::string& instance, const PluginSpec& spec, Raw
                               "expects 1 value, got " + std::to_string(values.size()) +
                                   " (valid: one number in " + attr->RangeText() + ")");
     if (!std::isfinite(values[0]))
-      throw PluginConfigError(instance, key,
-                              FormatNumber(values[0]) + " is not a finite number (valid: " +
-                                  attr->RangeText() + ")");
+      throw PluginConfigError(
+          instance, key,
+          FormatNumber(values[0]) + " is not a finite number (valid: " + attr->RangeText() + ")");
     if (!attr->InRange(values[0]))
       throw PluginConfigError(instance, key,
                               FormatNumber(values[0]) + " is out of range " + attr->RangeText());
@@ -202,8 +202,9 @@ std::vector<BoundInstance> BindPlugins(const PluginRegistry& registry, mjModel* 
   for (auto& [instance, r] : raw) {
     if (r.plugin_name.empty())
       throw PluginConfigError(instance, "plugin",
-                              "custom values name instance '" + instance + "' but no <text name=\"" +
-                                  instance + ":plugin\"> binds it to a plugin");
+                              "custom values name instance '" + instance +
+                                  "' but no <text name=\"" + instance +
+                                  ":plugin\"> binds it to a plugin");
     const PluginSpec* spec = registry.Find(r.plugin_name);
     if (!spec) {
       std::string known;

@@ -92,9 +92,9 @@ TEST(SimulationState, DivergenceIsReportedNotContinued) {
   // The valve wide open on a huge flow gain, tiny dead volumes and no relief or makeup valves:
   // the step passes the load-time check at mid-stroke, but the piston is driven to the end of
   // its stroke, where the oil spring stiffens without bound and the pressures run away.
-  const auto sim = MakeSim(registry, {"controller.open_loop.amplitude=1", "plant.k_v=1",
-                                      "plant.V_o_dead_m3=1e-7", "plant.V_i_dead_m3=1e-7",
-                                      "plant.relief_enabled=0", "plant.anticav_enabled=0"});
+  const auto sim = MakeSim(
+      registry, {"controller.open_loop.amplitude=1", "plant.k_v=1", "plant.V_o_dead_m3=1e-7",
+                 "plant.V_i_dead_m3=1e-7", "plant.relief_enabled=0", "plant.anticav_enabled=0"});
   mjData* d = sim->MakeData();
   EXPECT_THROW(RunSteps(*sim, d, 1000), ahcsim::DivergenceError);
   mj_deleteData(d);

@@ -4,6 +4,7 @@
 
 #include "app/build.h"
 #include "app/info.h"
+#include "app/interrupt.h"
 #include "app/run.h"
 
 int main(int argc, char** argv) {
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     const ahcsim::Scenario scenario = ahcsim::LoadScenarioFile(scenario_path, sets);
     if (app.got_subcommand("render"))
       return ahcsim::RenderStillCommand(scenario, {still_time_s, still_output, quiet});
+    ahcsim::InstallInterruptHandlers();  // SIGINT/SIGTERM finish the run cleanly
     return ahcsim::RunScenarioCommand(scenario, {output_dir, quiet, video});
   } catch (const ahcsim::ScenarioError& e) {
     std::cerr << "ahcsim: " << e.what() << "\n";

@@ -13,6 +13,7 @@
 
 #include "app/build.h"
 #include "app/input_errors.h"
+#include "app/interrupt.h"
 #include "cosim/simulation.h"
 #include "io/atomic_file.h"
 #include "io/csv_writer.h"
@@ -259,6 +260,7 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   std::string failure;
   double failure_time = 0;
+  bool interrupted = false;
   std::int64_t k = 0;
   try {
     // Step k writes the row for t = k·dt; the last step (k = n) records t = duration.
@@ -276,6 +278,11 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
         progress.Update(
             rec.time_s, duration,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+      if (InterruptRequested()) {  // SIGINT/SIGTERM: this step is done, stop cleanly
+        interrupted = true;
+        ++k;
+        break;
+      }
     }
   } catch (const DivergenceError& e) {
     failure = e.what();
@@ -302,7 +309,9 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   csv.Commit();
 
   const Metrics m = metrics.Result();
-  const double sim_time = failure.empty() ? duration : failure_time;
+  const double sim_time = !failure.empty() ? failure_time
+                          : interrupted    ? static_cast<double>(k) * dt
+                                           : duration;
   Json j;
   j["scenario"] = scenario.name();
   j["scenario_file"] = scenario.source_file();
@@ -310,7 +319,8 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   j["seed"] = scenario.Integer("seed");
   j["ahcsim_version"] = AHCSIM_VERSION;
   j["mujoco_version"] = mj_versionString();
-  j["complete"] = failure.empty();
+  j["complete"] = failure.empty() && !interrupted;
+  j["interrupted"] = interrupted;
   j["metrics_settle_s"] = scenario.Number("metrics.settle_s");
   j.update(MetricsJson(m));
   j["sim_time_s"] = sim_time;
@@ -343,6 +353,12 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   if (!failure.empty()) {
     std::cerr << "ahcsim: " << scenario.source_file() << ": " << failure << "\n";
     return 3;
+  }
+  if (interrupted) {
+    std::cerr << "ahcsim: " << scenario.source_file() << ": interrupted by "
+              << InterruptSignalName() << " at t = " << FormatNumber(sim_time)
+              << " s; outputs so far kept in " << dir << "/ (\"complete\": false)\n";
+    return InterruptExitStatus();
   }
   if (!options.quiet)
     std::cerr << "ahcsim: " << scenario.name() << ": " << FormatNumber(duration) << " s in "

@@ -12,6 +12,8 @@
 #include <optional>
 
 #include "app/build.h"
+#include "app/input_errors.h"
+#include "app/interrupt.h"
 #include "cosim/simulation.h"
 #include "io/atomic_file.h"
 #include "io/csv_writer.h"
@@ -156,10 +158,14 @@ RenderSettings BuildRenderSettings(const Scenario& s, const Simulation& sim) {
 // Builds the run's simulation; on bad input prints the one-line message and returns null.
 std::unique_ptr<Simulation> MakeSimulationOrReport(const Scenario& scenario,
                                                    const PluginRegistry& registry) {
+  SimulationConfig config;
   try {
-    return std::make_unique<Simulation>(registry, BuildSimulationConfig(scenario));
+    config = BuildSimulationConfig(scenario);
+    return std::make_unique<Simulation>(registry, config);
   } catch (const ScenarioError& e) {
     std::cerr << "ahcsim: " << e.what() << "\n";
+  } catch (const PluginConfigError& e) {
+    std::cerr << "ahcsim: " << DescribePluginConfigError(scenario, config, e) << "\n";
   } catch (const ConfigError& e) {
     std::cerr << "ahcsim: " << scenario.source_file() << ": " << e.what() << "\n";
   }
@@ -220,7 +226,8 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
     return 2;
   }
   CsvWriter csv(dir + "/timeseries.csv", CsvColumns(*sim));
-  MetricsAccumulator metrics(*sim, scenario.Number("metrics.settle_s"), 1.0);
+  MetricsAccumulator metrics(*sim, scenario.Number("metrics.settle_s"), 1.0,
+                             scenario.Number("metrics.burst_pressure_Pa"));
   std::optional<RunPlots> plots;
   if (want_plots) plots.emplace(*sim, duration);
   // Video: frames at t = j/fps, rendered from a copy of the state (the run is unaffected).
@@ -253,6 +260,7 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   std::string failure;
   double failure_time = 0;
+  bool interrupted = false;
   std::int64_t k = 0;
   try {
     // Step k writes the row for t = k·dt; the last step (k = n) records t = duration.
@@ -270,6 +278,11 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
         progress.Update(
             rec.time_s, duration,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+      if (InterruptRequested()) {  // SIGINT/SIGTERM: this step is done, stop cleanly
+        interrupted = true;
+        ++k;
+        break;
+      }
     }
   } catch (const DivergenceError& e) {
     failure = e.what();
@@ -296,7 +309,9 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   csv.Commit();
 
   const Metrics m = metrics.Result();
-  const double sim_time = failure.empty() ? duration : failure_time;
+  const double sim_time = !failure.empty() ? failure_time
+                          : interrupted    ? static_cast<double>(k) * dt
+                                           : duration;
   Json j;
   j["scenario"] = scenario.name();
   j["scenario_file"] = scenario.source_file();
@@ -304,7 +319,8 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   j["seed"] = scenario.Integer("seed");
   j["ahcsim_version"] = AHCSIM_VERSION;
   j["mujoco_version"] = mj_versionString();
-  j["complete"] = failure.empty();
+  j["complete"] = failure.empty() && !interrupted;
+  j["interrupted"] = interrupted;
   j["metrics_settle_s"] = scenario.Number("metrics.settle_s");
   j.update(MetricsJson(m));
   j["sim_time_s"] = sim_time;
@@ -316,8 +332,7 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
     events.push_back({{"time_s", e.time_s}, {"type", e.type}, {"detail", e.detail}});
   j["events"] = events;
   Json counts = Json::object();
-  for (const char* type :
-       {"end_stop", "relief", "cavitation", "slack_line", "snap_load", "divergence"})
+  for (const char* type : MetricsAccumulator::kEventTypes)
     counts[type] =
         metrics.event_count(type) + (std::string(type) == "divergence" && !failure.empty());
   j["event_counts"] = counts;
@@ -338,6 +353,12 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   if (!failure.empty()) {
     std::cerr << "ahcsim: " << scenario.source_file() << ": " << failure << "\n";
     return 3;
+  }
+  if (interrupted) {
+    std::cerr << "ahcsim: " << scenario.source_file() << ": interrupted by "
+              << InterruptSignalName() << " at t = " << FormatNumber(sim_time)
+              << " s; outputs so far kept in " << dir << "/ (\"complete\": false)\n";
+    return InterruptExitStatus();
   }
   if (!options.quiet)
     std::cerr << "ahcsim: " << scenario.name() << ": " << FormatNumber(duration) << " s in "

@@ -1,10 +1,11 @@
-// ahcsim command-line interface: run, render, info.
+// ahcsim command-line interface: run, render, info, sweep, merge.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "app/build.h"
 #include "app/info.h"
 #include "app/run.h"
+#include "app/sweep_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ahcsim: marine crane active heave compensation co-simulation"};
@@ -36,6 +37,22 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("info", "Versions, registered plugins and their attributes");
 
+  ahcsim::SweepCommandOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand("sweep", "Run a parameter sweep's cases in parallel");
+  sweep->add_option("sweep", sweep_options.sweep_file, "sweep TOML file")->required();
+  sweep->add_option("-j,--jobs", sweep_options.jobs, "parallel cases (default: the core count)")
+      ->check(CLI::Range(1, 4096));
+  sweep->add_option("-o,--output", sweep_options.output_dir,
+                    "output folder (default renders/<sweep>/)");
+  sweep->add_option("--shard", sweep_options.shard, "run only shard K of N (K/N, 1-based)");
+  sweep->add_flag("-q,--quiet", sweep_options.quiet, "no progress bar or final summary line");
+  ahcsim::MergeCommandOptions merge_options;
+  CLI::App* merge = app.add_subcommand("merge", "Merge sweep shard folders into one table");
+  merge->add_option("dirs", merge_options.dirs, "shard output folders")->required();
+  merge->add_option("-o,--output", merge_options.output_dir,
+                    "output folder (default renders/<sweep>/)");
+  merge->add_flag("-q,--quiet", merge_options.quiet, "no final summary line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,6 +62,8 @@ int main(int argc, char** argv) {
     ahcsim::PrintInfo(std::cout);
     return 0;
   }
+  if (app.got_subcommand("sweep")) return ahcsim::SweepCommand(sweep_options);
+  if (app.got_subcommand("merge")) return ahcsim::MergeCommand(merge_options);
   try {
     const ahcsim::Scenario scenario = ahcsim::LoadScenarioFile(scenario_path, sets);
     if (app.got_subcommand("render"))

@@ -24,8 +24,6 @@
 
 namespace ahcsim {
 
-namespace {
-
 using Json = nlohmann::ordered_json;
 
 std::vector<std::string> CsvColumns(const Simulation& sim) {
@@ -54,6 +52,8 @@ void FillRow(const StepRecord& r, int sig_x_p, std::vector<double>* row) {
   row->insert(row->end(), std::begin(tail), std::end(tail));
   row->insert(row->end(), r.controller_diagnostics.begin(), r.controller_diagnostics.end());
 }
+
+namespace {
 
 Json MetricsJson(const Metrics& m) {
   Json j;
@@ -153,17 +153,69 @@ RenderSettings BuildRenderSettings(const Scenario& s, const Simulation& sim) {
 
 }  // namespace
 
-// Builds the run's simulation; on bad input prints the one-line message and returns null.
-std::unique_ptr<Simulation> MakeSimulationOrReport(const Scenario& scenario,
-                                                   const PluginRegistry& registry) {
+std::unique_ptr<Simulation> MakeSimulationOrError(const Scenario& scenario,
+                                                  const PluginRegistry& registry,
+                                                  std::string* error) {
   try {
     return std::make_unique<Simulation>(registry, BuildSimulationConfig(scenario));
   } catch (const ScenarioError& e) {
-    std::cerr << "ahcsim: " << e.what() << "\n";
+    *error = e.what();
   } catch (const ConfigError& e) {
-    std::cerr << "ahcsim: " << scenario.source_file() << ": " << e.what() << "\n";
+    *error = scenario.source_file() + ": " + e.what();
   }
   return nullptr;
+}
+
+// Builds the run's simulation; on bad input prints the one-line message and returns null.
+std::unique_ptr<Simulation> MakeSimulationOrReport(const Scenario& scenario,
+                                                   const PluginRegistry& registry) {
+  std::string error;
+  std::unique_ptr<Simulation> sim = MakeSimulationOrError(scenario, registry, &error);
+  if (!sim) std::cerr << "ahcsim: " << error << "\n";
+  return sim;
+}
+
+std::string OutputRateProblem(const Scenario& scenario, double dt_s, std::int64_t* out_every) {
+  const double out_steps_f = 1.0 / (scenario.Number("output.rate_hz") * dt_s);
+  *out_every = static_cast<std::int64_t>(std::llround(out_steps_f));
+  if (*out_every < 1 || std::abs(out_steps_f - static_cast<double>(*out_every)) > 1e-9)
+    return scenario.source_file() +
+           ": output.rate_hz: " + FormatNumber(scenario.Number("output.rate_hz")) +
+           " Hz must divide the step rate " + FormatNumber(1.0 / dt_s) +
+           " Hz into a whole number of steps";
+  return {};
+}
+
+nlohmann::ordered_json RunSummaryJson(const Scenario& scenario, const MetricsAccumulator& metrics,
+                                      const std::string& failure, double failure_time_s,
+                                      std::int64_t steps, double wall_s) {
+  const Metrics m = metrics.Result();
+  const double sim_time = failure.empty() ? scenario.Number("run.duration_s") : failure_time_s;
+  Json j;
+  j["scenario"] = scenario.name();
+  j["scenario_file"] = scenario.source_file();
+  j["controller"] = scenario.Text("controller.type");
+  j["seed"] = scenario.Integer("seed");
+  j["ahcsim_version"] = AHCSIM_VERSION;
+  j["mujoco_version"] = mj_versionString();
+  j["complete"] = failure.empty();
+  j["metrics_settle_s"] = scenario.Number("metrics.settle_s");
+  j.update(MetricsJson(m));
+  j["sim_time_s"] = sim_time;
+  j["wall_time_s"] = wall_s;
+  j["realtime_factor"] = wall_s > 0 ? sim_time / wall_s : 0.0;
+  j["steps"] = steps;
+  Json events = Json::array();
+  for (const auto& e : metrics.events())
+    events.push_back({{"time_s", e.time_s}, {"type", e.type}, {"detail", e.detail}});
+  j["events"] = events;
+  Json counts = Json::object();
+  for (const char* type :
+       {"end_stop", "relief", "cavitation", "slack_line", "snap_load", "divergence"})
+    counts[type] =
+        metrics.event_count(type) + (std::string(type) == "divergence" && !failure.empty());
+  j["event_counts"] = counts;
+  return j;
 }
 
 VesselPrescription RenderVesselPrescription(const Simulation& sim) {
@@ -192,13 +244,9 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   if (!sim) return 2;
   const double dt = sim->timestep_s();
   const double duration = scenario.Number("run.duration_s");
-  const double out_steps_f = 1.0 / (scenario.Number("output.rate_hz") * dt);
-  const auto out_every = static_cast<std::int64_t>(std::llround(out_steps_f));
-  if (out_every < 1 || std::abs(out_steps_f - static_cast<double>(out_every)) > 1e-9) {
-    std::cerr << "ahcsim: " << scenario.source_file()
-              << ": output.rate_hz: " << FormatNumber(scenario.Number("output.rate_hz"))
-              << " Hz must divide the step rate " << FormatNumber(1.0 / dt)
-              << " Hz into a whole number of steps\n";
+  std::int64_t out_every = 0;
+  if (const std::string bad = OutputRateProblem(scenario, dt, &out_every); !bad.empty()) {
+    std::cerr << "ahcsim: " << bad << "\n";
     return 2;
   }
   const bool want_video = options.video || scenario.Flag("output.video");
@@ -296,31 +344,7 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   csv.Commit();
 
   const Metrics m = metrics.Result();
-  const double sim_time = failure.empty() ? duration : failure_time;
-  Json j;
-  j["scenario"] = scenario.name();
-  j["scenario_file"] = scenario.source_file();
-  j["controller"] = scenario.Text("controller.type");
-  j["seed"] = scenario.Integer("seed");
-  j["ahcsim_version"] = AHCSIM_VERSION;
-  j["mujoco_version"] = mj_versionString();
-  j["complete"] = failure.empty();
-  j["metrics_settle_s"] = scenario.Number("metrics.settle_s");
-  j.update(MetricsJson(m));
-  j["sim_time_s"] = sim_time;
-  j["wall_time_s"] = wall_s;
-  j["realtime_factor"] = wall_s > 0 ? sim_time / wall_s : 0.0;
-  j["steps"] = k;
-  Json events = Json::array();
-  for (const auto& e : metrics.events())
-    events.push_back({{"time_s", e.time_s}, {"type", e.type}, {"detail", e.detail}});
-  j["events"] = events;
-  Json counts = Json::object();
-  for (const char* type :
-       {"end_stop", "relief", "cavitation", "slack_line", "snap_load", "divergence"})
-    counts[type] =
-        metrics.event_count(type) + (std::string(type) == "divergence" && !failure.empty());
-  j["event_counts"] = counts;
+  Json j = RunSummaryJson(scenario, metrics, failure, failure_time, k, wall_s);
   if (want_video)
     j["video"] = {{"file", "video.mp4"},
                   {"frames", frames},

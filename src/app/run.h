@@ -2,9 +2,14 @@
 // with --video or output.video, video.mp4. `ahcsim render --still T`: one frame at time T.
 #pragma once
 
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cosim/simulation.h"
+#include "metrics/metrics.h"
 #include "render/frame_recorder.h"
 #include "scenario/scenario.h"
 
@@ -30,6 +35,22 @@ struct StillOptions {
 // Renders the frame at options.time_s with the output.camera/video_* keys; runs the simulation
 // up to that time and writes nothing else. Exit status as RunScenarioCommand.
 int RenderStillCommand(const Scenario& scenario, const StillOptions& options);
+
+// Pieces of a run that other commands reuse (ahcsim sweep runs cases in memory):
+// Scenario => its simulation; null on bad input, with the one-line message in *error.
+std::unique_ptr<Simulation> MakeSimulationOrError(const Scenario& scenario,
+                                                  const PluginRegistry& registry,
+                                                  std::string* error);
+// The timeseries.csv columns of a run, and one step's row of them.
+std::vector<std::string> CsvColumns(const Simulation& sim);
+void FillRow(const StepRecord& r, int sig_x_p, std::vector<double>* row);
+// output.rate_hz => steps per time-series row in *out_every; else the one-line problem.
+std::string OutputRateProblem(const Scenario& scenario, double dt_s, std::int64_t* out_every);
+// The summary.json object of a finished (or diverged: `failure` non-empty) run, before the
+// optional "video" entry.
+nlohmann::ordered_json RunSummaryJson(const Scenario& scenario, const MetricsAccumulator& metrics,
+                                      const std::string& failure, double failure_time_s,
+                                      std::int64_t steps, double wall_s);
 
 // Render glue, the one place that knows how the co-simulation moves the vessel and the sea:
 // (d, t) => the vessel joints at their prescribed motion at t.

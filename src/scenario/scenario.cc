@@ -506,6 +506,11 @@ Scenario ParseScenario(const std::string& toml_text, const std::string& source_n
                   std::move(values), std::move(explicit_keys));
 }
 
+std::optional<std::string> SuggestKey(const std::string& given,
+                                      const std::vector<std::string>& candidates) {
+  return Suggest(given, candidates);
+}
+
 Scenario LoadScenario(const std::string& path, const ScenarioSchema& schema,
                       const std::vector<std::string>& overrides) {
   const auto cannot_read = [&](const std::string& reason) {

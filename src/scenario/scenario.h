@@ -89,4 +89,10 @@ Scenario LoadScenario(const std::string& path, const ScenarioSchema& schema,
 Scenario ParseScenario(const std::string& toml_text, const std::string& source_name,
                        const ScenarioSchema& schema, const std::vector<std::string>& overrides);
 
+// The candidate a misspelt `given` most likely meant (the loader's "did you mean" rule): the
+// closest by edit distance when at most a third of the characters differ, else the only one with
+// the same last dotted segment; empty when none fits. For other files that name scenario keys.
+std::optional<std::string> SuggestKey(const std::string& given,
+                                      const std::vector<std::string>& candidates);
+
 }  // namespace ahcsim

@@ -1,0 +1,276 @@
+#include "app/sweep_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "app/operability_plot.h"
+#include "app/scenario_schema.h"
+#include "app/sweep_case.h"
+#include "plugins/hydraulic/cylinder_plugin.h"
+#include "render/image.h"
+#include "sea/spectral_periods.h"
+#include "sweep/case_id.h"
+#include "sweep/manifest.h"
+#include "sweep/merge.h"
+#include "sweep/sweep_file.h"
+#include "sweep/sweep_outputs.h"
+#include "sweep/sweep_runner.h"
+
+namespace ahcsim {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Set by SIGINT; the only process-wide state of a sweep (a signal handler can reach no other).
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnSigint(int) {
+  g_interrupted.store(true);
+}
+
+class SigintGuard {
+ public:
+  SigintGuard() { previous_ = std::signal(SIGINT, OnSigint); }
+  ~SigintGuard() { std::signal(SIGINT, previous_); }
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
+
+SeaAxes SeaOf(const Scenario& s) {
+  SeaAxes sea;
+  sea.type = s.Text("sea.type");
+  if (sea.type == "ittc") {
+    sea.Hs_m = s.Number("sea.Hs_m");
+    sea.period_key = "sea.T1_s";
+    sea.period_s = s.Number("sea.T1_s");
+    sea.Tz_s = IttcPeriods(sea.period_s).Tz_s;
+  } else if (sea.type == "jonswap") {
+    sea.Hs_m = s.Number("sea.Hs_m");
+    sea.period_key = "sea.Tp_s";
+    sea.period_s = s.Number("sea.Tp_s");
+    sea.Tz_s = JonswapPeriods(sea.period_s, s.Number("sea.gamma")).Tz_s;
+  }
+  return sea;
+}
+
+std::string Duration(double s) {
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600),
+                  static_cast<int>(s / 60) % 60);
+  else if (s >= 60)
+    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ds", static_cast<int>(s));
+  return buf;
+}
+
+// "[#####.....] 12/40 cases, 1 failed, ETA 1m23s" on stderr, redrawn at most 5 times a second.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
+  void Update(const SweepProgress& p) {
+    if (!enabled_ || (p.elapsed_s - last_s_ < 0.2 && p.done < p.total)) return;
+    last_s_ = p.elapsed_s;
+    constexpr int kWidth = 30;
+    const int filled =
+        p.total
+            ? static_cast<int>(kWidth * static_cast<double>(p.done) / static_cast<double>(p.total))
+            : kWidth;
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(kWidth, '.');
+    std::string eta = "--";
+    if (p.done > 0)
+      eta = Duration(p.elapsed_s / static_cast<double>(p.done) *
+                     static_cast<double>(p.total - p.done));
+    std::fprintf(stderr, "\r  [%s] %zu/%zu cases, %zu failed, ETA %s   ", bar.c_str(), p.done,
+                 p.total, p.failed, eta.c_str());
+    std::fflush(stderr);
+  }
+  void Finish() {
+    if (enabled_) std::fprintf(stderr, "\r%*s\r", 72, "");
+  }
+
+ private:
+  bool enabled_;
+  double last_s_ = -1;
+};
+
+// Writes the tables and the heat map of `dir`; returns the exit status.
+int FinishTables(const std::string& dir, const Manifest& m, bool quiet, const std::string& detail) {
+  const std::map<std::size_t, CaseResult> results = ReadCaseResults(dir, m);
+  const SweepTables tables = BuildSweepTables(m, results);
+  try {
+    WriteSweepTables(dir, tables);
+  } catch (const std::exception& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 1;
+  }
+  if (tables.operability) {
+    try {
+      WriteOperabilityPng(m, *tables.operability, dir + "/operability.png");
+    } catch (const RenderError& e) {
+      std::cerr << "ahcsim: " << e.what() << "\n";
+      return 4;
+    }
+  }
+  if (quiet) return 0;
+  std::size_t failed = 0;
+  for (const auto& [index, r] : results) failed += r.status != "ok";
+  std::cerr << "ahcsim: " << m.name << ": " << results.size() << " of " << m.cases.size()
+            << " cases have results (" << detail << "), " << failed << " failed -> " << dir
+            << "/results.csv\n";
+  if (tables.operability)
+    for (const auto& t : tables.operability->tables)
+      if (t.scatter_operable)
+        std::fprintf(stderr, "ahcsim: %s: %.1f%% operable in %s (%.1f%% of it inside the grid)\n",
+                     t.label.c_str(), 100 * *t.scatter_operable,
+                     tables.operability->scatter_name.c_str(), 100 * *t.scatter_assessed);
+  return 0;
+}
+
+bool CreateOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(CasesDir(dir), ec);
+  if (ec) {
+    std::cerr << "ahcsim: " << dir << ": cannot create output folder: " << ec.message() << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int SweepCommand(const SweepCommandOptions& options) {
+  Shard shard;
+  try {
+    shard = ParseShard(options.shard);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ahcsim: --shard: " << e.what() << "\n";
+    return 2;
+  }
+  const ScenarioSchema schema = BuildScenarioSchema(hydraulic::HydraulicCylinderSpec());
+  SweepDefinition sweep;
+  std::vector<Scenario> scenarios;
+  Manifest m;
+  try {
+    sweep = LoadSweepFile(options.sweep_file, schema);
+    m.name = sweep.name;
+    m.sweep_file = sweep.source_file;
+    m.parameter_keys = sweep.parameter_keys;
+    m.operability = sweep.operability;
+    m.shard = shard;
+    m.timeseries = sweep.timeseries;
+    scenarios.reserve(sweep.cases.size());
+    for (const auto& c : sweep.cases) {
+      scenarios.push_back(LoadScenario(sweep.base_file, schema, CaseOverrides(sweep, c)));
+      ManifestCase mc;
+      mc.index = c.index;
+      mc.id = c.id;
+      for (const auto& p : c.params) mc.params.emplace_back(p.key, p.text);
+      mc.sea = SeaOf(scenarios.back());
+      m.cases.push_back(std::move(mc));
+    }
+    if (m.operability) {
+      if (const std::string bad = OperabilityAxesProblem(m); !bad.empty())
+        throw ScenarioError(sweep.source_file + ": operability: " + bad);
+      if (!m.operability->scatter_path.empty())
+        m.scatter = LoadScatterCsv(m.operability->scatter_path);
+    }
+  } catch (const ScenarioError& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 2;
+  }
+
+  const std::string dir = options.output_dir.empty() ? "renders/" + m.name : options.output_dir;
+  if (!CreateOutputFolder(dir)) return 2;
+  std::vector<std::size_t> todo;
+  std::vector<std::string> fingerprints(m.cases.size());
+  std::size_t skipped = 0;
+  try {
+    WriteManifest(dir, m);
+    for (const auto& c : m.cases) {
+      if (!shard.Contains(c.index)) continue;
+      fingerprints[c.index] = ScenarioFingerprint(scenarios[c.index]);
+      const std::optional<CaseResult> done = ReadCaseResult(CaseResultPath(dir, c.id));
+      if (done && done->id == c.id && done->scenario_fingerprint == fingerprints[c.index])
+        ++skipped;
+      else
+        todo.push_back(c.index);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 1;
+  }
+
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ProgressBar bar(!options.quiet && isatty(STDERR_FILENO));
+  g_interrupted.store(false);
+  const SigintGuard sigint;
+  RunnerOptions runner;
+  runner.jobs = jobs;
+  runner.stop = &g_interrupted;
+  runner.on_progress = [&bar](const SweepProgress& p) { bar.Update(p); };
+  const auto run_case = [&](std::size_t index) {
+    const ManifestCase& c = m.cases[index];
+    const std::string ts =
+        m.timeseries ? CasesDir(dir) + "/" + c.id + "/timeseries.csv" : std::string();
+    std::optional<CaseResult> r = RunSweepCase(scenarios[index], ts, &g_interrupted);
+    if (!r) return false;  // interrupted: nothing recorded
+    r->index = index;
+    r->id = c.id;
+    r->scenario_fingerprint = fingerprints[index];
+    WriteCaseResult(CaseResultPath(dir, c.id), *r);
+    return r->status != "ok";
+  };
+  SweepProgress done;
+  try {
+    done = RunCasesInParallel(todo, run_case, runner);
+  } catch (const std::exception& e) {
+    bar.Finish();
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 1;
+  }
+  bar.Finish();
+  const int status = FinishTables(
+      dir, m, options.quiet || g_interrupted.load(),
+      std::to_string(done.done) + " run now, " + std::to_string(skipped) + " done before");
+  if (g_interrupted.load()) {
+    std::cerr << "ahcsim: " << m.name << ": interrupted; finished cases are kept in " << dir
+              << "/cases, run the same command again to resume\n";
+    return 130;
+  }
+  return status;
+}
+
+int MergeCommand(const MergeCommandOptions& options) {
+  try {
+    if (options.dirs.empty()) throw SweepError("merge: no sweep output folders given");
+    const std::string out = options.output_dir.empty()
+                                ? "renders/" + ReadManifest(options.dirs.front()).name
+                                : options.output_dir;
+    const Manifest m = MergeSweepDirs(options.dirs, out);
+    return FinishTables(out, m, options.quiet,
+                        "merged from " + std::to_string(options.dirs.size()) + " folders");
+  } catch (const SweepError& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace ahcsim

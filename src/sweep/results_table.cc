@@ -1,0 +1,135 @@
+#include "sweep/results_table.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "sweep/sweep_text.h"
+
+namespace ahcsim {
+
+namespace {
+
+const std::vector<std::string> kEventTypes = {"end_stop",   "relief",    "cavitation",
+                                              "slack_line", "snap_load", "divergence"};
+
+std::optional<double> NumberOf(const nlohmann::ordered_json& object, const std::string& key) {
+  if (!object.is_object()) return std::nullopt;
+  const auto it = object.find(key);
+  if (it == object.end() || !it->is_number()) return std::nullopt;
+  const double v = it->get<double>();
+  if (!std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<double> ParseNumber(const std::string& text) {
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() ||
+      !std::isfinite(v))
+    return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+const std::vector<std::string>& MetricColumns() {
+  static const std::vector<std::string> kColumns = {"compensation_efficiency",
+                                                    "compensation_efficiency_rms",
+                                                    "max_tracking_error_m",
+                                                    "rms_tracking_error_m",
+                                                    "payload_heave_p2p_m",
+                                                    "tip_heave_p2p_m",
+                                                    "peak_pressure_Pa",
+                                                    "valve_saturation_fraction",
+                                                    "hydraulic_energy_J",
+                                                    "sim_time_s",
+                                                    "steps"};
+  return kColumns;
+}
+
+const std::vector<std::string>& EventColumns() {
+  static const std::vector<std::string> kColumns = [] {
+    std::vector<std::string> c;
+    for (const auto& t : kEventTypes) c.push_back(t + "_events");
+    return c;
+  }();
+  return kColumns;
+}
+
+std::vector<std::string> CriterionColumns(const std::vector<std::string>& parameter_keys) {
+  std::vector<std::string> c = MetricColumns();
+  c.push_back("relief_pressure_Pa");
+  c.insert(c.end(), EventColumns().begin(), EventColumns().end());
+  c.insert(c.end(), parameter_keys.begin(), parameter_keys.end());
+  return c;
+}
+
+std::vector<std::string> ResultsHeader(const Manifest& m) {
+  std::vector<std::string> h = {"case_index", "case_id", "status"};
+  h.insert(h.end(), m.parameter_keys.begin(), m.parameter_keys.end());
+  h.insert(h.end(), MetricColumns().begin(), MetricColumns().end());
+  h.push_back("relief_pressure_Pa");
+  h.insert(h.end(), EventColumns().begin(), EventColumns().end());
+  if (m.operability) h.push_back("operable");
+  h.push_back("error");
+  return h;
+}
+
+ResultsRow MakeResultsRow(const Manifest& m, const ManifestCase& c, const CaseResult& r) {
+  ResultsRow row;
+  const auto number = [&row](const std::string& column, std::optional<double> v) {
+    if (v) row.numbers[column] = *v;
+    row.cells.push_back(v ? ExactNumber(*v) : "");
+  };
+  row.cells.push_back(std::to_string(c.index));
+  row.cells.push_back(c.id);
+  row.cells.push_back(r.status);
+  for (const auto& key : m.parameter_keys) {
+    std::string text;
+    for (const auto& [k, t] : c.params)
+      if (k == key) text = t;
+    if (const auto v = ParseNumber(text)) row.numbers[key] = *v;
+    row.cells.push_back(text);
+  }
+  for (const auto& column : MetricColumns()) number(column, NumberOf(r.summary, column));
+  number("relief_pressure_Pa", r.relief_pressure_Pa);
+  const nlohmann::ordered_json counts = r.summary.is_object() && r.summary.contains("event_counts")
+                                            ? r.summary.at("event_counts")
+                                            : nlohmann::ordered_json();
+  for (std::size_t i = 0; i < kEventTypes.size(); ++i)
+    number(EventColumns()[i], NumberOf(counts, kEventTypes[i]));
+  return row;
+}
+
+bool CaseOperable(const CaseResult& r, const NumericRow& numbers,
+                  const std::vector<Criterion>& criteria) {
+  if (r.status != "ok") return false;
+  for (const auto& c : criteria)
+    if (!CriterionHolds(c, numbers)) return false;
+  return true;
+}
+
+std::string ResultsCsv(const Manifest& m, const std::map<std::size_t, CaseResult>& results,
+                       const std::vector<Criterion>& criteria) {
+  std::string out;
+  const auto line = [&out](const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i) out += ',';
+      out += CsvField(cells[i]);
+    }
+    out += "\n";
+  };
+  line(ResultsHeader(m));
+  for (const auto& c : m.cases) {
+    const auto it = results.find(c.index);
+    if (it == results.end()) continue;
+    ResultsRow row = MakeResultsRow(m, c, it->second);
+    if (m.operability)
+      row.cells.push_back(CaseOperable(it->second, row.numbers, criteria) ? "true" : "false");
+    row.cells.push_back(it->second.error);
+    line(row.cells);
+  }
+  return out;
+}
+
+}  // namespace ahcsim

@@ -1,0 +1,387 @@
+#include "sweep/sweep_file.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+#include <system_error>
+
+#include "sweep/case_id.h"
+#include "sweep/operability.h"
+#include "sweep/results_table.h"
+#include "sweep/sweep_text.h"
+
+namespace ahcsim {
+
+namespace {
+
+constexpr std::size_t kMaxCases = 1000000;
+const std::vector<std::string> kTopKeys = {"base", "name",  "timeseries", "set",
+                                           "grid", "cases", "operability"};
+const std::vector<std::string> kOperabilityKeys = {"criteria", "combine", "scatter"};
+
+struct Leaf {
+  std::string key;  // dotted, relative to the table it came from
+  const toml::node* node;
+};
+
+[[noreturn]] void Fail(const std::string& file, const std::string& key,
+                       const std::string& problem) {
+  std::string text = file + ": " + key + ": " + problem;
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  throw ScenarioError(text);
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::string Hint(const std::string& given, const std::vector<std::string>& candidates) {
+  const auto s = SuggestKey(given, candidates);
+  return s ? " (did you mean " + *s + "?)" : "";
+}
+
+// Leaves of a table in file order; a non-empty sub-table is descended into.
+std::vector<Leaf> Leaves(const toml::table& table) {
+  std::vector<Leaf> out;
+  const auto walk = [&out](const auto& self, const toml::table& t,
+                           const std::string& prefix) -> void {
+    for (const auto& [k, v] : t) {
+      const std::string key =
+          prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      const toml::table* sub = v.as_table();
+      if (sub && !sub->empty())
+        self(self, *sub, key);
+      else
+        out.push_back({key, &v});
+    }
+  };
+  walk(walk, table, "");
+  std::stable_sort(out.begin(), out.end(), [](const Leaf& a, const Leaf& b) {
+    const auto& pa = a.node->source().begin;
+    const auto& pb = b.node->source().begin;
+    return std::pair(pa.line, pa.column) < std::pair(pb.line, pb.column);
+  });
+  return out;
+}
+
+// The node as a TOML value; empty for dates and times, which no scenario key takes.
+std::string TomlText(const toml::node& n) {
+  if (const auto* i = n.as_integer()) return std::to_string(i->get());
+  if (const auto* f = n.as_floating_point()) return ExactNumber(f->get());
+  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* s = n.as_string()) return TomlQuoted(s->get());
+  if (const auto* a = n.as_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string item = TomlText((*a)[i]);
+      if (item.empty()) return {};
+      text += (i ? ", " : "") + item;
+    }
+    return text + "]";
+  }
+  if (const auto* t = n.as_table()) {
+    std::string text = "{";
+    bool first = true;
+    for (const auto& [k, v] : *t) {
+      const std::string item = TomlText(v);
+      if (item.empty()) return {};
+      text += (first ? "" : ", ") + TomlQuoted(k.str()) + " = " + item;
+      first = false;
+    }
+    return text + "}";
+  }
+  return {};
+}
+
+// "a.b.c" => "\"a\".\"b\".\"c\"", so any segment text survives as one TOML key.
+std::string QuotedDotted(const std::string& key) {
+  std::string out;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    out += TomlQuoted(key.substr(start, dot - start));
+    if (dot == std::string::npos) return out;
+    out += ".";
+    start = dot + 1;
+  }
+}
+
+class Loader {
+ public:
+  Loader(std::string file, const ScenarioSchema& schema) : file_(std::move(file)), schema_(schema) {
+    for (const auto& spec : schema.keys()) all_keys_.push_back(spec.key);
+  }
+
+  // Checks `node` as the value of scenario key `key`; `where` names it in the sweep file.
+  SweepParameter Parameter(const std::string& key, const std::string& where,
+                           const toml::node& node) {
+    const KeySpec* spec = schema_.Find(key);
+    if (!spec) Fail(file_, where, "unknown scenario key" + Hint(key, all_keys_));
+    const std::string toml = TomlText(node);
+    if (toml.empty()) Fail(file_, where, "dates and times are not scenario values");
+    // The scenario loader's own checks and messages, with the key named as in this file.
+    KeySpec located = *spec;
+    located.key = where;
+    ScenarioSchema one;
+    one.Add(located);
+    ParseScenario(QuotedDotted(where) + " = " + toml + "\n", file_, one, {});
+    const auto* s = node.as_string();
+    return {key, s ? s->get() : toml, toml};
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  const ScenarioSchema& schema_;
+  std::vector<std::string> all_keys_;
+};
+
+std::string ResolvePath(const std::string& source, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  const std::filesystem::path dir = std::filesystem::path(source).parent_path();
+  return (dir / p).lexically_normal().string();
+}
+
+const toml::table& TableOrFail(const std::string& file, const toml::node& node,
+                               const std::string& key, const std::string& what) {
+  const toml::table* t = node.as_table();
+  if (!t) Fail(file, key, "expected a table of " + what);
+  return *t;
+}
+
+std::vector<std::string> StringList(const std::string& file, const toml::node& node,
+                                    const std::string& key, const std::string& what) {
+  const toml::array* a = node.as_array();
+  if (!a) Fail(file, key, "expected an array of strings (" + what + ")");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const auto* s = (*a)[i].as_string();
+    if (!s) Fail(file, key + "[" + std::to_string(i) + "]", "expected a string (" + what + ")");
+    out.push_back(s->get());
+  }
+  return out;
+}
+
+bool FileSafeName(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+           c == '_' || c == '-';
+  });
+}
+
+}  // namespace
+
+std::vector<std::string> CaseOverrides(const SweepDefinition& sweep, const SweepCase& c) {
+  std::vector<std::string> out = sweep.set_overrides;
+  for (const auto& p : c.params) out.push_back(p.key + "=" + p.toml);
+  return out;
+}
+
+SweepDefinition ParseSweep(const std::string& toml_text, const std::string& source_name,
+                           const ScenarioSchema& schema) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source_name);
+  } catch (const toml::parse_error& e) {
+    const auto& p = e.source().begin;
+    std::string text = source_name + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
+                       ": " + std::string(e.description());
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    throw ScenarioError(text);
+  }
+  const std::string& file = source_name;
+  Loader loader(file, schema);
+  for (const auto& [k, v] : root) {
+    const std::string key(k.str());
+    if (std::find(kTopKeys.begin(), kTopKeys.end(), key) == kTopKeys.end())
+      Fail(file, key,
+           "unknown sweep key" + Hint(key, kTopKeys) + " (valid: " + JoinNames(kTopKeys) + ")");
+  }
+
+  SweepDefinition sweep;
+  sweep.source_file = file;
+  sweep.name = std::filesystem::path(file).stem().string();
+  const toml::node* base = root.get("base");
+  if (!base)
+    Fail(file, "base",
+         "missing: the base scenario file, relative to this file (e.g. base = "
+         "\"crane_jonswap.toml\")");
+  if (!base->is_string()) Fail(file, "base", "expected a string: the base scenario file");
+  sweep.base_file = ResolvePath(file, base->as_string()->get());
+  if (const toml::node* name = root.get("name")) {
+    if (!name->is_string() || !FileSafeName(name->as_string()->get()))
+      Fail(file, "name",
+           "expected a non-empty string of letters, digits, '.', '_', '-' (it names "
+           "the output folder)");
+    sweep.name = name->as_string()->get();
+  }
+  if (const toml::node* ts = root.get("timeseries")) {
+    if (!ts->is_boolean()) Fail(file, "timeseries", "expected a boolean (true or false)");
+    sweep.timeseries = ts->as_boolean()->get();
+  }
+
+  std::set<std::string> set_keys;
+  if (const toml::node* set = root.get("set")) {
+    for (const Leaf& leaf : Leaves(TableOrFail(file, *set, "set", "scenario keys"))) {
+      const SweepParameter p = loader.Parameter(leaf.key, "set." + leaf.key, *leaf.node);
+      sweep.set_overrides.push_back(p.key + "=" + p.toml);
+      set_keys.insert(p.key);
+    }
+  }
+
+  // Grid: one list of values per key; cases are the product, first key slowest.
+  std::vector<std::vector<SweepParameter>> axes;
+  if (const toml::node* grid = root.get("grid")) {
+    for (const Leaf& leaf : Leaves(TableOrFail(file, *grid, "grid", "scenario keys"))) {
+      const std::string where = "grid." + leaf.key;
+      const toml::array* values = leaf.node->as_array();
+      if (!values || values->empty())
+        Fail(file, where, "expected a non-empty array of values (e.g. [1.0, 2.0])");
+      if (set_keys.count(leaf.key)) Fail(file, where, "also given in [set]");
+      std::vector<SweepParameter> axis;
+      std::set<std::string> seen;
+      for (const auto& v : *values) {
+        SweepParameter p = loader.Parameter(leaf.key, where, v);
+        if (!seen.insert(p.text).second) Fail(file, where, "value " + p.toml + " given twice");
+        axis.push_back(std::move(p));
+      }
+      sweep.parameter_keys.push_back(leaf.key);
+      axes.push_back(std::move(axis));
+    }
+  }
+
+  std::vector<std::vector<SweepParameter>> explicit_cases;
+  if (const toml::node* cases = root.get("cases")) {
+    const toml::array* list = cases->as_array();
+    if (!list || list->empty())
+      Fail(file, "cases", "expected a non-empty array of tables ([[cases]] sections)");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::string where = "cases[" + std::to_string(i) + "]";
+      std::vector<SweepParameter> params;
+      for (const Leaf& leaf : Leaves(TableOrFail(file, (*list)[i], where, "scenario keys"))) {
+        const std::string key_where = where + "." + leaf.key;
+        const auto in_grid =
+            std::find(sweep.parameter_keys.begin(),
+                      sweep.parameter_keys.begin() + static_cast<long>(axes.size()), leaf.key);
+        if (in_grid != sweep.parameter_keys.begin() + static_cast<long>(axes.size()))
+          Fail(file, key_where, "also a grid key (a case may not override the grid)");
+        if (set_keys.count(leaf.key)) Fail(file, key_where, "also given in [set]");
+        params.push_back(loader.Parameter(leaf.key, key_where, *leaf.node));
+        if (std::find(sweep.parameter_keys.begin(), sweep.parameter_keys.end(), leaf.key) ==
+            sweep.parameter_keys.end())
+          sweep.parameter_keys.push_back(leaf.key);
+      }
+      explicit_cases.push_back(std::move(params));
+    }
+  }
+
+  std::size_t grid_cases = 1;
+  for (const auto& axis : axes) {
+    if (grid_cases > kMaxCases / axis.size())
+      Fail(file, "grid", "more than " + std::to_string(kMaxCases) + " cases");
+    grid_cases *= axis.size();
+  }
+  const std::size_t per_grid = std::max<std::size_t>(1, explicit_cases.size());
+  if (grid_cases > kMaxCases / per_grid)
+    Fail(file, "cases", "more than " + std::to_string(kMaxCases) + " cases");
+
+  std::map<std::string, std::size_t> ids;
+  for (std::size_t g = 0; g < grid_cases; ++g) {
+    std::vector<SweepParameter> grid_params;
+    std::size_t rest = g;
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      grid_params.insert(grid_params.begin(), axes[a][rest % axes[a].size()]);
+      rest /= axes[a].size();
+    }
+    for (std::size_t e = 0; e < per_grid; ++e) {
+      SweepCase c;
+      c.index = sweep.cases.size();
+      std::vector<SweepParameter> params = grid_params;
+      if (!explicit_cases.empty())
+        params.insert(params.end(), explicit_cases[e].begin(), explicit_cases[e].end());
+      for (const auto& key : sweep.parameter_keys)  // parameter_keys order
+        for (const auto& p : params)
+          if (p.key == key) c.params.push_back(p);
+      c.id = CaseId(c.params);
+      if (const auto [it, fresh] = ids.emplace(c.id, c.index); !fresh)
+        Fail(file, explicit_cases.empty() ? "grid" : "cases[" + std::to_string(e) + "]",
+             "case " + std::to_string(c.index) + " has the same parameters as case " +
+                 std::to_string(it->second) + " (id " + c.id + ")");
+      sweep.cases.push_back(std::move(c));
+    }
+  }
+
+  if (const toml::node* op = root.get("operability")) {
+    const toml::table& t = TableOrFail(file, *op, "operability", "criteria, combine and scatter");
+    for (const auto& [k, v] : t) {
+      const std::string key(k.str());
+      if (std::find(kOperabilityKeys.begin(), kOperabilityKeys.end(), key) ==
+          kOperabilityKeys.end())
+        Fail(file, "operability." + key,
+             "unknown key" + Hint(key, kOperabilityKeys) +
+                 " (valid: " + JoinNames(kOperabilityKeys) + ")");
+    }
+    OperabilitySpec spec;
+    const toml::node* criteria = t.get("criteria");
+    if (!criteria)
+      Fail(file, "operability.criteria",
+           "missing: an array of conditions, e.g. [\"payload_heave_p2p_m <= 0.2\"]");
+    spec.criteria = StringList(file, *criteria, "operability.criteria", "conditions");
+    if (spec.criteria.empty())
+      Fail(file, "operability.criteria", "expected at least one condition");
+    const std::vector<std::string> columns = CriterionColumns(sweep.parameter_keys);
+    for (std::size_t i = 0; i < spec.criteria.size(); ++i) {
+      try {
+        ParseCriterion(spec.criteria[i], columns);
+      } catch (const std::invalid_argument& e) {
+        Fail(file, "operability.criteria[" + std::to_string(i) + "]", e.what());
+      }
+    }
+    if (const toml::node* combine = t.get("combine")) {
+      spec.combine_keys = StringList(file, *combine, "operability.combine", "parameter keys");
+      for (std::size_t i = 0; i < spec.combine_keys.size(); ++i) {
+        const std::string& key = spec.combine_keys[i];
+        if (std::find(sweep.parameter_keys.begin(), sweep.parameter_keys.end(), key) ==
+            sweep.parameter_keys.end())
+          Fail(file, "operability.combine[" + std::to_string(i) + "]",
+               "\"" + key + "\" is not a grid or case key" + Hint(key, sweep.parameter_keys) +
+                   " (valid: " + JoinNames(sweep.parameter_keys) + ")");
+      }
+    }
+    if (const toml::node* scatter = t.get("scatter")) {
+      if (!scatter->is_string())
+        Fail(file, "operability.scatter",
+             "expected a string: a scatter table CSV, relative to this file");
+      spec.scatter_path = ResolvePath(file, scatter->as_string()->get());
+    }
+    sweep.operability = spec;
+  }
+  return sweep;
+}
+
+SweepDefinition LoadSweepFile(const std::string& path, const ScenarioSchema& schema) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError(
+        path + ": cannot read sweep: " + std::make_error_code(std::errc::is_a_directory).message());
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw ScenarioError(path + ": cannot read sweep: " +
+                        std::system_category().message(errno != 0 ? errno : ENOENT));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return ParseSweep(text, path, schema);
+}
+
+}  // namespace ahcsim

@@ -1,0 +1,56 @@
+// A sweep file (TOML, docs/sweep.md): a base scenario, overrides for every case, a grid over
+// any scenario keys and/or an explicit case list, optional per-case time series, and an
+// operability criterion. Loading validates every key and value against the scenario schema, so
+// a typo is refused before any case runs: "<file>: <key>: <problem> (valid: ...)".
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+
+namespace ahcsim {
+
+// One scenario key of a case: `text` is the canonical form (results.csv, the case id), `toml`
+// the TOML value given to the scenario loader.
+struct SweepParameter {
+  std::string key;
+  std::string text;
+  std::string toml;
+};
+
+struct SweepCase {
+  std::size_t index = 0;               // position in the sweep; fixes the row order
+  std::string id;                      // stable, from the parameters (sweep/case_id.h)
+  std::vector<SweepParameter> params;  // in SweepDefinition::parameter_keys order
+};
+
+struct OperabilitySpec {
+  std::vector<std::string> criteria;      // "payload_heave_p2p_m <= 0.2", all must hold
+  std::vector<std::string> combine_keys;  // a sea state passes only if it passes for every value
+  std::string scatter_path;               // resolved; empty: no scatter weighting
+};
+
+struct SweepDefinition {
+  std::string source_file;
+  std::string name;                         // `name`, or the file stem
+  std::string base_file;                    // `base`, resolved relative to the sweep file
+  std::vector<std::string> set_overrides;   // "key=<toml>" for every case, from [set]
+  std::vector<std::string> parameter_keys;  // grid keys in file order, then case keys
+  std::vector<SweepCase> cases;             // grid (first key slowest) × explicit cases
+  bool timeseries = false;                  // per-case DIR/cases/<id>/timeseries.csv
+  std::optional<OperabilitySpec> operability;
+};
+
+// Parses and validates `path`. Throws ScenarioError naming the file, the key and the range.
+SweepDefinition LoadSweepFile(const std::string& path, const ScenarioSchema& schema);
+// The same from text already in memory; relative paths resolve against `source_name`'s folder.
+SweepDefinition ParseSweep(const std::string& toml_text, const std::string& source_name,
+                           const ScenarioSchema& schema);
+
+// The overrides (--set form) that turn the base scenario into case `c`.
+std::vector<std::string> CaseOverrides(const SweepDefinition& sweep, const SweepCase& c);
+
+}  // namespace ahcsim

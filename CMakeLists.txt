@@ -67,12 +67,14 @@ add_executable(ahcsim src/app/main.cc)
 target_link_libraries(ahcsim PRIVATE ahcsim_app)
 target_compile_options(ahcsim PRIVATE ${AHCSIM_WARNINGS})
 
-# Render benchmark (Google Benchmark); built by default, run by hand (bench/README.md).
-option(AHCSIM_BUILD_BENCH "Build the render benchmark" ON)
+# Benchmarks (Google Benchmark): every bench/*.cc, one binary; built by default, run by hand
+# (bench/README.md). benchmark_main provides main(): bench files only register benchmarks.
+option(AHCSIM_BUILD_BENCH "Build the benchmarks" ON)
 if(AHCSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(ahcsim_bench ${CMAKE_SOURCE_DIR}/bench/render_bench.cc)
-  target_link_libraries(ahcsim_bench PRIVATE ahcsim_app benchmark::benchmark)
+  file(GLOB AHCSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cc)
+  add_executable(ahcsim_bench ${AHCSIM_BENCH_SOURCES})
+  target_link_libraries(ahcsim_bench PRIVATE ahcsim_app benchmark::benchmark_main)
   target_compile_options(ahcsim_bench PRIVATE ${AHCSIM_WARNINGS})
 endif()
 

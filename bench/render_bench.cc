@@ -161,5 +161,3 @@ BENCHMARK(BM_EncodeFrame)
     ->MinTime(3.0);
 
 }  // namespace
-
-BENCHMARK_MAIN();

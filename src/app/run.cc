@@ -381,7 +381,7 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   }
   if (interrupted) {
     std::cerr << "ahcsim: " << scenario.source_file() << ": interrupted by "
-              << InterruptSignalName() << " at t = " << FormatNumber(sim_time)
+              << InterruptSignalName() << " at t = " << FormatNumber(j["sim_time_s"].get<double>())
               << " s; outputs so far kept in " << dir << "/ (\"complete\": false)\n";
     return InterruptExitStatus();
   }

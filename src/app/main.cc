@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
                     "bless this run: rewrite golden files and expected values (refused under CI)");
   regress->add_option("-o,--output", regress_options.output_dir,
                       "folder for the case runs (default renders/regress/<suite>/)");
-  regress->add_option("--case", regress_options.only_cases, "run only this case (repeatable)");
+  regress->add_option("--case", regress_options.only_cases, "run only this case (repeatable)")
+      ->allow_extra_args(false);
 
   try {
     app.parse(argc, argv);

@@ -55,6 +55,11 @@ std::string Versions() {
   return std::string("ahcsim ") + AHCSIM_VERSION + ", MuJoCo " + mj_versionString();
 }
 
+// "1 case", "3 cases".
+std::string CountText(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 std::string Seconds(double t_s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f s", t_s);
@@ -360,10 +365,12 @@ int RegressCommand(const RegressOptions& options) {
   std::cout << regress::FormatTable(reports);
   const std::string failures = regress::FormatFailures(reports);
   if (!failures.empty()) std::cout << "\n" << failures;
-  std::cout << "\nregress: " << suite.name << ": " << reports.size() << " cases, " << tally.checks
-            << " checks: " << tally.passed << " passed, " << tally.failed << " failed, "
-            << tally.errors << " errors, " << tally.skipped << " skipped";
-  if (tally.failed_cases > 0) std::cout << " (" << tally.failed_cases << " cases failing)";
+  std::cout << "\nregress: " << suite.name << ": " << CountText(reports.size(), "case") << ", "
+            << tally.checks << " checks: " << tally.passed << " passed, " << tally.failed
+            << " failed, " << tally.errors << " errors, " << tally.skipped << " skipped";
+  if (tally.failed_cases > 0)
+    std::cout << " (" << CountText(static_cast<std::size_t>(tally.failed_cases), "case")
+              << " failing)";
   std::cout << "\n";
   for (const auto& r : reports)
     for (const auto& check : r.checks)

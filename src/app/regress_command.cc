@@ -1,11 +1,13 @@
 #include "app/regress_command.h"
 
 #include <mujoco/mujoco.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -53,6 +55,22 @@ struct RunOutput {
 
 std::string Versions() {
   return std::string("ahcsim ") + AHCSIM_VERSION + ", MuJoCo " + mj_versionString();
+}
+
+// Now in UTC as ISO 8601 without a zone, the JUnit timestamp form: "2024-05-01T12:00:00".
+std::string UtcTimestamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &utc);
+  return buf;
+}
+
+std::string HostName() {
+  char buf[256] = "";
+  if (gethostname(buf, sizeof buf - 1) != 0) return {};
+  return buf;
 }
 
 // "1 case", "3 cases".
@@ -299,6 +317,7 @@ int RegressCommand(const RegressOptions& options) {
     cases.push_back(std::move(p));
   }
 
+  const std::string started = UtcTimestamp();
   const int jobs = options.jobs > 0
                        ? options.jobs
                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -381,8 +400,10 @@ int RegressCommand(const RegressOptions& options) {
     std::error_code ec;
     if (!parent.empty()) fs::create_directories(parent, ec);
     try {
-      WriteFileAtomically(options.junit_path,
-                          regress::FormatJUnit(suite.name, regress::ToJUnit(suite.name, reports)));
+      std::vector<regress::JUnitSuite> junit = regress::ToJUnit(suite.name, reports);
+      const std::string host = HostName();
+      for (auto& s : junit) s.timestamp = started, s.hostname = host;
+      WriteFileAtomically(options.junit_path, regress::FormatJUnit(suite.name, junit));
     } catch (const std::exception& e) {
       std::cerr << "ahcsim: regress: --junit: " << e.what() << "\n";
       return 2;

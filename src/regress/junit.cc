@@ -132,8 +132,13 @@ std::string FormatJUnit(const std::string& name, const std::vector<JUnitSuite>& 
          Attr("time", Seconds(time_s)) + ">\n";
   for (const auto& s : suites) {
     out += "  <testsuite" + Attr("name", s.name) + CountAttributes(Count(s)) +
-           Attr("time", Seconds(s.time_s)) + ">\n";
-    if (!s.properties.empty()) {
+           Attr("time", Seconds(s.time_s));
+    if (!s.timestamp.empty()) out += Attr("timestamp", s.timestamp);
+    if (!s.hostname.empty()) out += Attr("hostname", s.hostname);
+    out += ">\n";
+    if (s.properties.empty()) {
+      out += "    <properties/>\n";
+    } else {
       out += "    <properties>\n";
       for (const auto& [k, v] : s.properties)
         out += "      <property" + Attr("name", k) + Attr("value", v) + "/>\n";
@@ -173,8 +178,10 @@ std::string FormatJUnit(const std::string& name, const std::vector<JUnitSuite>& 
             .append(">\n");
       out += "    </testcase>\n";
     }
-    if (!s.system_out.empty())
-      out += "    <system-out>" + XmlEscape(s.system_out, false) + "</system-out>\n";
+    out += s.system_out.empty()
+               ? "    <system-out/>\n"
+               : "    <system-out>" + XmlEscape(s.system_out, false) + "</system-out>\n";
+    out += "    <system-err/>\n";
     out += "  </testsuite>\n";
   }
   out += "</testsuites>\n";

@@ -1,12 +1,13 @@
 // JUnit XML reports, the dialect Jenkins, GitLab and GitHub test reporters read:
 //   <testsuites name tests failures errors skipped time>
-//     <testsuite name tests failures errors skipped time> <properties/>
+//     <testsuite name tests failures errors skipped time [timestamp hostname]> <properties/>
 //       <testcase classname name time> [<failure message type>text</failure> | <error .../> |
 //                                       <skipped message/>] </testcase>
-//       <system-out>...</system-out>
+//       <system-out>...</system-out> <system-err/>
 //     </testsuite>
 //   </testsuites>
-// Counts are computed from the cases, so they always agree with the elements.
+// Counts are computed from the cases, so they always agree with the elements. properties,
+// system-out and system-err are always written, as the strict (Ant) schema requires.
 #pragma once
 
 #include <string>
@@ -29,6 +30,8 @@ struct JUnitCase {
 struct JUnitSuite {
   std::string name;
   double time_s = 0;
+  std::string timestamp;  // ISO 8601 without zone, e.g. "2024-05-01T12:00:00"; empty: omitted
+  std::string hostname;   // empty: omitted
   std::vector<std::pair<std::string, std::string>> properties;
   std::vector<JUnitCase> cases;
   std::string system_out;

@@ -27,6 +27,8 @@ std::vector<JUnitSuite> Sample() {
   JUnitSuite a;
   a.name = "s.a";
   a.time_s = 1.25;
+  a.timestamp = "2024-05-01T12:00:00";
+  a.hostname = "ci-runner";
   a.properties = {{"scenario", "x<y>.toml"}};
   a.cases = {{"s.a", "run", 1.25, JUnitCase::Outcome::kPassed, "", ""},
              {"s.a", "x_p_m <= 1 & \"so\"", 0, JUnitCase::Outcome::kFailure,
@@ -69,6 +71,10 @@ TEST(JUnit, IsWellFormedWithTheStructureReportersRead) {
     EXPECT_EQ(s->Attr("errors"), std::to_string(e));
     EXPECT_EQ(s->Attr("skipped"), std::to_string(k));
     tests += static_cast<int>(cases.size()), failures += f, errors += e, skipped += k;
+    // The strict (Ant) schema wants these three in every testsuite.
+    EXPECT_EQ(s->Children("properties").size(), 1u);
+    EXPECT_EQ(s->Children("system-out").size(), 1u);
+    EXPECT_EQ(s->Children("system-err").size(), 1u);
   }
   EXPECT_EQ(std::to_string(tests), root->Attr("tests"));
   EXPECT_EQ(std::to_string(failures), root->Attr("failures"));
@@ -85,6 +91,9 @@ TEST(JUnit, IsWellFormedWithTheStructureReportersRead) {
   EXPECT_EQ(suites[0]->Children("properties")[0]->Children("property")[0]->Attr("value"),
             "x<y>.toml");
   EXPECT_EQ(suites[1]->Children("system-out")[0]->text, "a & b");
+  EXPECT_EQ(suites[0]->Attr("timestamp"), "2024-05-01T12:00:00");
+  EXPECT_EQ(suites[0]->Attr("hostname"), "ci-runner");
+  EXPECT_EQ(suites[1]->attributes.count("timestamp"), 0u);
 }
 
 TEST(JUnit, CheckerRejectsMalformedDocuments) {

@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -252,48 +253,38 @@ bool Bless(const SuiteSpec& suite, const std::vector<PreparedCase>& cases,
   return true;
 }
 
-}  // namespace
+// --update under CI is refused before anything runs.
+bool UpdateRefusedUnderCi(const RegressOptions& options) {
+  const char* ci = std::getenv("CI");
+  if (!options.update || !ci || !*ci) return false;
+  std::cerr << "ahcsim: regress --update: refused because the CI environment variable is set (CI="
+            << ci << "); bless baselines deliberately on a developer machine\n";
+  return true;
+}
 
-int RegressCommand(const RegressOptions& options) {
-  if (options.update) {
-    const char* ci = std::getenv("CI");
-    if (ci && *ci) {
-      std::cerr << "ahcsim: regress --update: refused because the CI environment variable is "
-                   "set (CI="
-                << ci << "); bless baselines deliberately on a developer machine\n";
-      return 2;
-    }
-  }
-  SuiteSpec suite;
-  regress::ExpectedValues expected;
-  try {
-    suite = regress::LoadSuite(options.suite_path);
-    expected = regress::LoadExpectedValues(suite.expected_path);
-  } catch (const SuiteError& e) {
-    std::cerr << "ahcsim: " << e.what() << "\n";
-    return 2;
-  }
-  for (const auto& name : options.only_cases) {
-    bool found = false;
-    for (const auto& c : suite.cases) found = found || c.name == name;
-    if (!found) {
+// The cases to run (--case), each with its scenario loaded and its golden file read. False (the
+// message printed) on bad input.
+bool PrepareCases(const RegressOptions& options, const SuiteSpec& suite,
+                  std::vector<PreparedCase>* cases,
+                  std::vector<std::optional<regress::SeriesTable>>* goldens) {
+  const auto selected = [&](const std::string& name) {
+    return options.only_cases.empty() ||
+           std::find(options.only_cases.begin(), options.only_cases.end(), name) !=
+               options.only_cases.end();
+  };
+  for (const auto& name : options.only_cases)
+    if (std::none_of(suite.cases.begin(), suite.cases.end(),
+                     [&](const CaseSpec& c) { return c.name == name; })) {
       std::string valid;
       for (const auto& c : suite.cases) valid += (valid.empty() ? "" : ", ") + c.name;
       std::cerr << "ahcsim: " << suite.path << ": --case " << name
                 << ": no such case (valid: " << valid << ")\n";
-      return 2;
+      return false;
     }
-  }
-
   const std::string out_dir =
       options.output_dir.empty() ? "renders/regress/" + suite.name : options.output_dir;
-  std::vector<PreparedCase> cases;
-  std::vector<std::optional<regress::SeriesTable>> goldens;
   for (const auto& c : suite.cases) {
-    if (!options.only_cases.empty() &&
-        std::find(options.only_cases.begin(), options.only_cases.end(), c.name) ==
-            options.only_cases.end())
-      continue;
+    if (!selected(c.name)) continue;
     PreparedCase p;
     p.spec = &c;
     p.dir = (fs::path(out_dir) / c.name).string();
@@ -303,84 +294,81 @@ int RegressCommand(const RegressOptions& options) {
     try {
       p.scenario.emplace(LoadScenarioFile(c.scenario_path, sets));
       if (c.golden && fs::exists(c.golden->path))
-        goldens.emplace_back(regress::ReadSeriesCsv(c.golden->path));
+        goldens->emplace_back(regress::ReadSeriesCsv(c.golden->path));
       else
-        goldens.emplace_back();
+        goldens->emplace_back();
     } catch (const ScenarioError& e) {
       std::cerr << "ahcsim: " << suite.path << ":" << c.line << ": case " << c.name << ": "
                 << e.what() << "\n";
-      return 2;
+      return false;
     } catch (const SuiteError& e) {
       std::cerr << "ahcsim: " << e.what() << "\n";
-      return 2;
+      return false;
     }
-    cases.push_back(std::move(p));
+    cases->push_back(std::move(p));
   }
+  return true;
+}
 
-  const std::string started = UtcTimestamp();
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const std::vector<RunOutput> outputs = RunAll(cases, jobs);
-
-  if (options.update) {
-    bool bad_input = false;
-    if (!Bless(suite, cases, outputs, &expected, &goldens, &bad_input)) return bad_input ? 2 : 1;
+// One case's report: the run row, then its checks (skipped if the run failed). Failing golden
+// columns add a plot request.
+regress::CaseReport ReportCase(const SuiteSpec& suite, const PreparedCase& p, const RunOutput& o,
+                               const regress::SeriesTable* golden,
+                               const regress::ExpectedValues& expected,
+                               std::vector<OverlayPlotRequest>* plots) {
+  const CaseSpec& c = *p.spec;
+  regress::CaseReport r;
+  r.name = c.name;
+  r.scenario_path = c.scenario_path;
+  r.sets = c.sets;
+  r.output_dir = p.dir;
+  r.wall_time_s = o.wall_time_s;
+  if (o.status != 0 || !o.read_error.empty()) {
+    const std::string why = o.status != 0 ? RunFailureText(o.status) : o.read_error;
+    r.checks.push_back(regress::RunCheck(o.status != 0 ? o.status : 1, why));
+    const auto skipped = regress::SkippedChecks(c, "not evaluated: the run failed");
+    r.checks.insert(r.checks.end(), skipped.begin(), skipped.end());
+    return r;
   }
-
-  std::vector<regress::CaseReport> reports;
-  std::vector<std::vector<OverlayPlotRequest>> plot_requests(cases.size());
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const CaseSpec& c = *cases[i].spec;
-    const RunOutput& o = outputs[i];
-    regress::CaseReport r;
-    r.name = c.name;
-    r.scenario_path = c.scenario_path;
-    r.sets = c.sets;
-    r.output_dir = cases[i].dir;
-    r.wall_time_s = o.wall_time_s;
-    if (o.status != 0 || !o.read_error.empty()) {
-      const std::string why = o.status != 0 ? RunFailureText(o.status) : o.read_error;
-      r.checks.push_back(regress::RunCheck(o.status != 0 ? o.status : 1, why));
-      const auto skipped = regress::SkippedChecks(c, "not evaluated: the run failed");
-      r.checks.insert(r.checks.end(), skipped.begin(), skipped.end());
-      reports.push_back(std::move(r));
+  r.checks.push_back(regress::RunCheck(0, ""));
+  const auto e = expected.find(c.name);
+  regress::CaseData data;
+  data.summary = &o.summary;
+  data.run = &o.series;
+  data.golden = golden;
+  data.expected = e != expected.end() ? &e->second : nullptr;
+  const auto checks = regress::EvaluateCase(suite, c, data);
+  r.checks.insert(r.checks.end(), checks.begin(), checks.end());
+  for (const auto& check : checks) {
+    if (!check.series || check.status != regress::CheckStatus::kFail || !check.difference ||
+        check.difference->samples == 0 || r.plots.count(check.subject))
       continue;
-    }
-    r.checks.push_back(regress::RunCheck(0, ""));
-    const auto e = expected.find(c.name);
-    regress::CaseData data;
-    data.summary = &o.summary;
-    data.run = &o.series;
-    data.golden = goldens[i] ? &*goldens[i] : nullptr;
-    data.expected = e != expected.end() ? &e->second : nullptr;
-    const auto checks = regress::EvaluateCase(suite, c, data);
-    r.checks.insert(r.checks.end(), checks.begin(), checks.end());
-    for (const auto& check : checks) {
-      if (!check.series || check.status != regress::CheckStatus::kFail || !check.difference ||
-          check.difference->samples == 0 || r.plots.count(check.subject))
-        continue;
-      r.plots[check.subject] =
-          (fs::path(cases[i].dir) / "failures" / (check.subject + ".png")).string();
-      plot_requests[i].push_back({c.name, check.subject, data.golden, &o.series, c.golden->start_s,
-                                  check.difference->worst_time_s});
-    }
-    reports.push_back(std::move(r));
+    r.plots[check.subject] = (fs::path(p.dir) / "failures" / (check.subject + ".png")).string();
+    plots->push_back({c.name, check.subject, golden, &o.series, c.golden->start_s,
+                      check.difference->worst_time_s});
   }
+  return r;
+}
 
-  // Plots on this thread, after the runs: one GL context, made here.
+// Plots on this thread, after the runs: one GL context, made here. A plot that cannot be drawn
+// is a warning; the failure it illustrates is reported anyway.
+void DrawPlots(const std::vector<PreparedCase>& cases,
+               const std::vector<std::vector<OverlayPlotRequest>>& requests,
+               std::vector<regress::CaseReport>* reports) {
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    if (plot_requests[i].empty()) continue;
+    if (requests[i].empty()) continue;
     try {
-      WriteOverlayPlots(plot_requests[i], (fs::path(cases[i].dir) / "failures").string());
+      WriteOverlayPlots(requests[i], (fs::path(cases[i].dir) / "failures").string());
     } catch (const RenderError& e) {
       std::cerr << "ahcsim: regress: case " << cases[i].spec->name
                 << ": cannot draw the overlay plots: " << e.what() << "\n";
-      reports[i].plots.clear();
+      (*reports)[i].plots.clear();
     }
   }
+}
 
-  const regress::Tally tally = regress::Count(reports);
+void PrintReport(const SuiteSpec& suite, const std::vector<regress::CaseReport>& reports,
+                 const regress::Tally& tally) {
   std::cout << regress::FormatTable(reports);
   const std::string failures = regress::FormatFailures(reports);
   if (!failures.empty()) std::cout << "\n" << failures;
@@ -394,22 +382,63 @@ int RegressCommand(const RegressOptions& options) {
   for (const auto& r : reports)
     for (const auto& check : r.checks)
       if (check.bad_input) std::cerr << "ahcsim: " << check.message << "\n";
+}
 
-  if (!options.junit_path.empty()) {
-    const fs::path parent = fs::path(options.junit_path).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) fs::create_directories(parent, ec);
-    try {
-      std::vector<regress::JUnitSuite> junit = regress::ToJUnit(suite.name, reports);
-      const std::string host = HostName();
-      for (auto& s : junit) s.timestamp = started, s.hostname = host;
-      WriteFileAtomically(options.junit_path, regress::FormatJUnit(suite.name, junit));
-    } catch (const std::exception& e) {
-      std::cerr << "ahcsim: regress: --junit: " << e.what() << "\n";
-      return 2;
-    }
-    std::cout << "regress: JUnit report: " << fs::absolute(options.junit_path).string() << "\n";
+bool WriteJUnit(const std::string& path, const SuiteSpec& suite,
+                const std::vector<regress::CaseReport>& reports, const std::string& started) {
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) fs::create_directories(parent, ec);
+  try {
+    std::vector<regress::JUnitSuite> junit = regress::ToJUnit(suite.name, reports);
+    const std::string host = HostName();
+    for (auto& s : junit) s.timestamp = started, s.hostname = host;
+    WriteFileAtomically(path, regress::FormatJUnit(suite.name, junit));
+  } catch (const std::exception& e) {
+    std::cerr << "ahcsim: regress: --junit: " << e.what() << "\n";
+    return false;
   }
+  std::cout << "regress: JUnit report: " << fs::absolute(path).string() << "\n";
+  return true;
+}
+
+}  // namespace
+
+int RegressCommand(const RegressOptions& options) {
+  if (UpdateRefusedUnderCi(options)) return 2;
+  SuiteSpec suite;
+  regress::ExpectedValues expected;
+  try {
+    suite = regress::LoadSuite(options.suite_path);
+    expected = regress::LoadExpectedValues(suite.expected_path);
+  } catch (const SuiteError& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 2;
+  }
+  std::vector<PreparedCase> cases;
+  std::vector<std::optional<regress::SeriesTable>> goldens;
+  if (!PrepareCases(options, suite, &cases, &goldens)) return 2;
+
+  const std::string started = UtcTimestamp();
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const std::vector<RunOutput> outputs = RunAll(cases, jobs);
+  if (options.update) {
+    bool bad_input = false;
+    if (!Bless(suite, cases, outputs, &expected, &goldens, &bad_input)) return bad_input ? 2 : 1;
+  }
+
+  std::vector<regress::CaseReport> reports;
+  std::vector<std::vector<OverlayPlotRequest>> plots(cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    reports.push_back(ReportCase(suite, cases[i], outputs[i], goldens[i] ? &*goldens[i] : nullptr,
+                                 expected, &plots[i]));
+  DrawPlots(cases, plots, &reports);
+  const regress::Tally tally = regress::Count(reports);
+  PrintReport(suite, reports, tally);
+  if (!options.junit_path.empty() && !WriteJUnit(options.junit_path, suite, reports, started))
+    return 2;
   if (tally.bad_input) return 2;
   return tally.failed + tally.errors > 0 ? 1 : 0;
 }

@@ -111,9 +111,14 @@ TEST_F(RegressCli, UpdateThenPlainRunPassesAndPerturbedPlantFailsNamingCaseAndCo
   EXPECT_TRUE(fs::exists(dir_ / "suite.expected.toml"));
   EXPECT_LT(fs::file_size(dir_ / "golden" / "spool.csv"), 10000u);
 
-  const Result plain = Regress(dir_, "suite.toml -j 2 -o out --junit out/junit.xml");
+  const Result plain = Regress(dir_, "suite.toml -j 1 -o out1 --junit out1/junit.xml");
   EXPECT_EQ(plain.status, 0) << plain.out << plain.err;
   EXPECT_NE(plain.out.find("0 failed, 0 errors"), std::string::npos) << plain.out;
+  // Two cases on two threads give the same bytes as one after the other.
+  for (const char* c : {"spool", "locked"})
+    EXPECT_EQ(Slurp(dir_ / "out" / c / "timeseries.csv"),
+              Slurp(dir_ / "out1" / c / "timeseries.csv"))
+        << c;
 
   // Bulk modulus x0.5 (1.4e9 -> 0.7e9 Pa): a softer oil column changes stroke and pressure.
   Write("perturbed.toml", SuiteText(", \"plant.beta_Pa=0.7e9\""));

@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
                     "bless this run: rewrite golden files and expected values (refused under CI)");
   regress->add_option("-o,--output", regress_options.output_dir,
                       "folder for the case runs (default renders/regress/<suite>/)");
-  regress->add_option("--case", regress_options.only_cases, "run only this case (repeatable)");
+  regress->add_option("--case", regress_options.only_cases, "run only this case (repeatable)")
+      ->allow_extra_args(false);
   ahcsim::SweepCommandOptions sweep_options;
   CLI::App* sweep = app.add_subcommand("sweep", "Run a parameter sweep's cases in parallel");
   sweep->add_option("sweep", sweep_options.sweep_file, "sweep TOML file")->required();

@@ -104,6 +104,45 @@ TEST(Registry, OverridesAreValidatedLikeMjcfValues) {
             std::string::npos);
 }
 
+TEST(Registry, MisspeltAttributeGetsADidYouMean) {
+  const std::string msg = BindError(
+      "typo", std::string(kBinding) + R"(<numeric name="ahc_cylinder:bta_Pa" data="1e9"/>)");
+  EXPECT_NE(msg.find("did you mean beta_Pa?"), std::string::npos) << msg;
+}
+
+TEST(Registry, ValueInTheWrongElementIsRefused) {
+  EXPECT_NE(BindError("as_text",
+                      std::string(kBinding) + R"(<text name="ahc_cylinder:beta_Pa" data="1e9"/>)")
+                .find("ahc_cylinder:beta_Pa: given as <text>, but it is a numeric attribute"),
+            std::string::npos);
+  EXPECT_NE(BindError("as_numeric", R"(<text name="c:plugin" data="hydraulic.cylinder"/>
+      <numeric name="c:joint" data="1"/>)")
+                .find("c:joint: given as <numeric>, but it is a text attribute"),
+            std::string::npos);
+}
+
+TEST(Registry, NonFiniteValueIsRefusedWithTheRange) {
+  EXPECT_EQ(BindError("nan", std::string(kBinding), {{"ahc_cylinder:beta_Pa", "nan"}}),
+            "ahc_cylinder:beta_Pa: nan is not a finite number (valid: (0, 1e11])");
+}
+
+TEST(Registry, ErrorsCarryTheInstanceAndKey) {
+  ahcsim::InstallMujocoErrorHandler();
+  const ahcsim::PluginRegistry registry = ahcsim::MakeDefaultRegistry();
+  char error[512] = "";
+  mjModel* m = mj_loadXML(WriteModel("parts", kBinding).c_str(), nullptr, error, sizeof error);
+  ASSERT_NE(m, nullptr) << error;
+  try {
+    ahcsim::BindPlugins(registry, m, {{"ahc_cylinder:A_o_m2", "0.5"}}, 0);
+    ADD_FAILURE() << "accepted A_o > A_i";
+  } catch (const ahcsim::PluginConfigError& e) {
+    EXPECT_EQ(e.instance(), "ahc_cylinder");
+    EXPECT_EQ(e.key(), "A_o_m2");
+    EXPECT_EQ(e.problem(), "0.5 must be below A_i_m2 = 0.01113 (valid: (0, 0.01113))");
+  }
+  mj_deleteModel(m);
+}
+
 TEST(Registry, StateIsPlacedAfterReservedUserdataAndSized) {
   ahcsim::InstallMujocoErrorHandler();
   const ahcsim::PluginRegistry registry = ahcsim::MakeDefaultRegistry();

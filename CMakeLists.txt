@@ -81,3 +81,23 @@ if(AHCSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# libFuzzer targets (fuzz/, tests/ci/fuzz.sh): clang only. Every target is compiled with
+# -fsanitize=fuzzer-no-link for coverage; the fuzz executables link libFuzzer's main. Add the
+# sanitizers through CMAKE_CXX_FLAGS (the script uses address,undefined).
+option(AHCSIM_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(AHCSIM_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AHCSIM_BUILD_FUZZ needs clang (libFuzzer); configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  foreach(lib ahcsim_core ahcsim_hydraulic ahcsim_render ahcsim_app)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+  foreach(target scenario_fuzz plugin_config_fuzz)
+    add_executable(${target} ${CMAKE_SOURCE_DIR}/fuzz/${target}.cc)
+    target_link_libraries(${target} PRIVATE ahcsim_app)
+    target_compile_options(${target} PRIVATE ${AHCSIM_WARNINGS} -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

@@ -66,7 +66,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ahcsim::InstallMujocoErrorHandler();
     return ahcsim::MakeDefaultRegistry();
   }();
-  std::string xml = "<mujoco><option timestep=\"0.001\"/><custom>";
+  // A small mjData arena: the default one is megabytes, cleared on every mj_makeData.
+  std::string xml = "<mujoco><option timestep=\"0.001\"/><size nstack=\"20000\"/><custom>";
   ahcsim::ConfigOverrides overrides;
   double command = 0.0;
   std::istringstream lines(std::string(reinterpret_cast<const char*>(data), size));
@@ -87,8 +88,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   xml += kBody;
 
-  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
-  mj_defaultVFS(vfs.get());
+  // One virtual file system for the process (it is a 2 MB struct); the file is replaced per input.
+  static const std::unique_ptr<mjVFS, VfsDeleter> vfs = [] {
+    std::unique_ptr<mjVFS, VfsDeleter> v(new mjVFS);
+    mj_defaultVFS(v.get());
+    return v;
+  }();
+  mj_deleteFileVFS(vfs.get(), "fuzz.xml");
   if (mj_makeEmptyFileVFS(vfs.get(), "fuzz.xml", static_cast<int>(xml.size())) != 0) return 0;
   const int file = mj_findFileVFS(vfs.get(), "fuzz.xml");
   std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[file]));

@@ -113,6 +113,9 @@ int ChooseSubsteps(double x_p, const FluidState& s, double command, double dt_s,
     lambda = std::max(lambda, w * (z + std::sqrt(std::max(0.0, z * z - 1.0)) + 1.0));
   }
   const double n = std::ceil(lambda * dt_s / p.substep_stiffness_target);
+  // A non-finite state or command (a diverging run) gives a NaN λ: one substep; the run's
+  // divergence check then stops it. Converting NaN to int would be undefined.
+  if (std::isnan(n)) return 1;
   return static_cast<int>(std::clamp(n, 1.0, static_cast<double>(p.max_substeps)));
 }
 

@@ -40,9 +40,9 @@ std::string CaseId(const std::vector<SweepParameter>& params) {
   std::string lines;
   for (const auto* p : sorted) lines += p->key + "=" + p->text + "\n";
   std::string readable;
-  for (const auto& p : params) {
+  for (const auto* p : sorted) {
     if (!readable.empty()) readable += '_';
-    for (const char c : p.text) readable += FileSafe(c);
+    for (const char c : p->text) readable += FileSafe(c);
   }
   if (readable.size() > kReadableChars) readable.resize(kReadableChars);
   if (readable.empty()) readable = "base";

@@ -1,6 +1,7 @@
 // Stable case ids and scenario fingerprints. An id depends only on the case's parameters, so it
-// survives reordering the grid, extending it, and sharding: the readable values, then a hash of
-// the sorted key=value list, e.g. "2.5_9_dob_ancc-5c2f0a9e81d3".
+// survives reordering the grid, extending it, and sharding: the values in key order, then a hash
+// of the sorted key=value list, e.g. "dob_ancc_2.5_9-5c2f0a9e81d3" for controller.type,
+// sea.Hs_m and sea.Tp_s.
 #pragma once
 
 #include <string>
@@ -11,8 +12,9 @@
 
 namespace ahcsim {
 
-// Characters outside [A-Za-z0-9._-] become '-'; the readable part is cut at 40 characters; the
-// hash is 48 bits of FNV-1a over "key=text\n" lines in key order. No parameters: "base-<hash>".
+// Values joined by '_' in key order; characters outside [A-Za-z0-9._-] become '-'; the readable
+// part is cut at 40 characters; the hash is 48 bits of FNV-1a over "key=text\n" lines in key order.
+// No parameters: "base-<hash>".
 std::string CaseId(const std::vector<SweepParameter>& params);
 
 // A hash of every value of a resolved scenario (defaults included): a case result is reused on

@@ -1,0 +1,264 @@
+// End-to-end: `ahcsim sweep` and `ahcsim merge` as a user (or a Slurm job) runs them. Tables,
+// determinism across -j and shards, resume after a SIGKILL, failing cases and refusals.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kData = std::string(AHCSIM_TESTDATA_DIR) + "/sweep/";
+
+struct Result {
+  int status;
+  std::string err;
+};
+
+Result Ahcsim(const std::string& args) {
+  static int calls = 0;
+  const fs::path err =
+      fs::temp_directory_path() / ("ahcsim_sweep_stderr_" + std::to_string(::getpid()) + "_" +
+                                   std::to_string(calls++) + ".txt");
+  const std::string cmd = std::string(AHCSIM_BINARY) + " " + args + " 2>" + err.string();
+  const int raw = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::remove(err);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("ahcsim_sweep_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::vector<std::vector<std::string>> CsvRows(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);) {
+    // Unquoted cells only (the tests' values have no commas); a trailing comma is an empty cell.
+    std::vector<std::string> cells(1);
+    for (const char c : line) {
+      if (c == ',')
+        cells.emplace_back();
+      else
+        cells.back() += c;
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::size_t Column(const std::vector<std::string>& header, const std::string& name) {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+std::map<std::string, std::string> CaseFiles(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  if (!fs::exists(dir / "cases")) return files;
+  for (const auto& e : fs::directory_iterator(dir / "cases"))
+    if (e.path().extension() == ".json") files[e.path().filename().string()] = Slurp(e.path());
+  return files;
+}
+
+TEST(SweepCli, TwoByTwoGridGivesFourRowsWithTheirParameters) {
+  const fs::path dir = FreshDir("2x2");
+  const Result r = Ahcsim("sweep " + kData + "grid_2x2.toml -j 2 -q -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = CsvRows(dir / "results.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  const auto& h = rows[0];
+  EXPECT_EQ(h[0], "case_index");
+  const std::size_t hs = Column(h, "sea.Hs_m"), ctrl = Column(h, "controller.type"),
+                    status = Column(h, "status"), p2p = Column(h, "payload_heave_p2p_m");
+  const char* want_hs[] = {"1", "1", "2.5", "2.5"};
+  const char* want_ctrl[] = {"pid", "dob_ancc", "pid", "dob_ancc"};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& row = rows[i + 1];
+    ASSERT_EQ(row.size(), h.size()) << i;
+    EXPECT_EQ(row[0], std::to_string(i));
+    EXPECT_EQ(row[hs], want_hs[i]);
+    EXPECT_EQ(row[ctrl], want_ctrl[i]);
+    EXPECT_EQ(row[status], "ok");
+    EXPECT_GT(std::stod(row[p2p]), 0.0);
+  }
+  EXPECT_EQ(CaseFiles(dir).size(), 4u);
+  EXPECT_TRUE(fs::exists(dir / "sweep.json"));
+  EXPECT_FALSE(fs::exists(dir / "operability.csv"));  // no criterion in this sweep
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_NE(e.path().extension(), ".partial") << e.path();
+}
+
+TEST(SweepCli, OneAndTwoJobsGiveByteIdenticalTables) {
+  const fs::path a = FreshDir("j1"), b = FreshDir("j2");
+  ASSERT_EQ(Ahcsim("sweep " + kData + "grid_8.toml -j 1 -q -o " + a.string()).status, 0);
+  ASSERT_EQ(Ahcsim("sweep " + kData + "grid_8.toml -j 2 -q -o " + b.string()).status, 0);
+  const std::string csv = Slurp(a / "results.csv");
+  EXPECT_EQ(CsvRows(a / "results.csv").size(), 9u);
+  EXPECT_EQ(csv, Slurp(b / "results.csv"));
+  for (const char* f : {"operability.csv", "operability.json"}) {
+    EXPECT_GT(Slurp(a / f).size(), 100u) << f;
+    EXPECT_EQ(Slurp(a / f), Slurp(b / f)) << f;
+  }
+  EXPECT_TRUE(fs::exists(a / "operability.png"));
+}
+
+TEST(SweepCli, ShardsMergedGiveTheUnshardedTable) {
+  const fs::path whole = FreshDir("whole"), s1 = FreshDir("shard1"), s2 = FreshDir("shard2"),
+                 merged = FreshDir("merged");
+  const std::string sweep = "sweep " + kData + "grid_8.toml -q -j 2 ";
+  ASSERT_EQ(Ahcsim(sweep + "-o " + whole.string()).status, 0);
+  ASSERT_EQ(Ahcsim(sweep + "--shard 1/2 -o " + s1.string()).status, 0);
+  ASSERT_EQ(Ahcsim(sweep + "--shard 2/2 -o " + s2.string()).status, 0);
+  EXPECT_EQ(CsvRows(s1 / "results.csv").size(), 5u);  // cases 0, 2, 4, 6
+  EXPECT_EQ(CsvRows(s2 / "results.csv").size(), 5u);
+  EXPECT_FALSE(fs::exists(s1 / "operability.csv"));  // a shard alone is not the whole grid
+  // A merge of one shard is refused: the other half has no results.
+  const Result partial = Ahcsim("merge " + s1.string() + " -q -o " + merged.string());
+  EXPECT_EQ(partial.status, 2);
+  EXPECT_NE(partial.err.find("4 of 8 cases have no result"), std::string::npos) << partial.err;
+  const Result r = Ahcsim("merge " + s2.string() + " " + s1.string() + " -q -o " + merged.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"results.csv", "operability.csv", "operability.json"})
+    EXPECT_EQ(Slurp(merged / f), Slurp(whole / f)) << f;
+  EXPECT_TRUE(fs::exists(merged / "operability.png"));
+  EXPECT_EQ(CaseFiles(merged).size(), 8u);
+}
+
+TEST(SweepCli, KilledSweepRestartedFinishesWithTheSameTable) {
+  const fs::path reference = FreshDir("kill_ref"), dir = FreshDir("kill");
+  ASSERT_EQ(Ahcsim("sweep " + kData + "grid_8.toml -j 2 -q -o " + reference.string()).status, 0);
+
+  // A real process, killed with SIGKILL (no handler runs) once two cases are recorded.
+  const std::string binary = AHCSIM_BINARY, sweep = kData + "grid_8.toml", out = dir.string();
+  std::vector<char*> argv = {const_cast<char*>(binary.c_str()),
+                             const_cast<char*>("sweep"),
+                             const_cast<char*>(sweep.c_str()),
+                             const_cast<char*>("-j"),
+                             const_cast<char*>("1"),
+                             const_cast<char*>("-q"),
+                             const_cast<char*>("-o"),
+                             const_cast<char*>(out.c_str()),
+                             nullptr};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (CaseFiles(dir).size() < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int wstatus = 0;
+  ASSERT_EQ(::waitpid(pid, &wstatus, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(wstatus)) << "the sweep finished before it was killed";
+  const auto before = CaseFiles(dir);
+  ASSERT_GE(before.size(), 2u);
+  ASSERT_LT(before.size(), 8u);
+  EXPECT_FALSE(fs::exists(dir / "results.csv"));
+
+  const Result r = Ahcsim("sweep " + sweep + " -j 2 -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find(std::to_string(before.size()) + " done before"), std::string::npos) << r.err;
+  EXPECT_EQ(Slurp(dir / "results.csv"), Slurp(reference / "results.csv"));
+  EXPECT_EQ(Slurp(dir / "operability.json"), Slurp(reference / "operability.json"));
+  // Finished cases were not run again: their files (wall time included) are untouched.
+  const auto after = CaseFiles(dir);
+  for (const auto& [name, text] : before) EXPECT_EQ(after.at(name), text) << name;
+  // A third run has nothing left to do.
+  const Result again = Ahcsim("sweep " + sweep + " -o " + out);
+  EXPECT_NE(again.err.find("0 run now, 8 done before"), std::string::npos) << again.err;
+}
+
+TEST(SweepCli, FailingCaseIsRecordedAndTheOthersFinish) {
+  const fs::path dir = FreshDir("failing");
+  const Result r = Ahcsim("sweep " + kData + "with_failing_case.toml -j 2 -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("1 failed"), std::string::npos) << r.err;
+  const auto rows = CsvRows(dir / "results.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  const std::size_t status = Column(rows[0], "status"),
+                    eff = Column(rows[0], "compensation_efficiency");
+  EXPECT_EQ(rows[1][status], "ok");
+  EXPECT_EQ(rows[2][status], "bad_input");
+  EXPECT_EQ(rows[3][status], "ok");
+  EXPECT_EQ(rows[2][eff], "");
+  EXPECT_GT(std::stod(rows[3][eff]), 0.0);
+  // The error is the last column (it has no comma here, so the naive split holds).
+  EXPECT_NE(rows[2].back().find("sea.omega_max_rad_per_s: must exceed sea.omega_min_rad_per_s"),
+            std::string::npos)
+      << rows[2].back();
+}
+
+TEST(SweepCli, PerCaseTimeSeriesWhenAsked) {
+  const fs::path dir = FreshDir("ts");
+  fs::create_directories(dir);
+  std::ofstream(dir / "ts.toml") << "base = \"" << kData << "base_1dof.toml\"\ntimeseries = true\n"
+                                 << "[grid]\nseed = [1, 2]\n";
+  ASSERT_EQ(
+      Ahcsim("sweep " + (dir / "ts.toml").string() + " -q -o " + (dir / "out").string()).status, 0);
+  int series = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "out" / "cases"))
+    if (e.path().filename() == "timeseries.csv") {
+      ++series;
+      EXPECT_EQ(Slurp(e.path()).rfind("time,", 0), 0u);
+    }
+  EXPECT_EQ(series, 2);
+}
+
+TEST(SweepCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
+  const fs::path dir = FreshDir("bad");
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {"sweep " + kData + "bad_grid_key.toml -o " + dir.string(),
+       "bad_grid_key.toml: grid.sea.Hs: unknown scenario key (did you mean sea.Hs_m?)"},
+      {"sweep " + kData + "no_such_sweep.toml -o " + dir.string(), "cannot read sweep"},
+      {"sweep " + kData + "grid_2x2.toml --shard 3/2 -o " + dir.string(),
+       "--shard: \"3/2\" is out of range"},
+      {"sweep " + kData + "grid_2x2.toml -j 0 -o " + dir.string(), "jobs"},
+      {"merge " + kData + " -o " + dir.string(), "sweep.json: cannot read"},
+  };
+  for (const auto& c : cases) {
+    const Result r = Ahcsim(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir)) << c.args;
+  }
+  const Result one_line = Ahcsim(cases[0].args);
+  EXPECT_EQ(std::count(one_line.err.begin(), one_line.err.end(), '\n'), 1) << one_line.err;
+}
+
+}  // namespace

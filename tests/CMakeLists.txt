@@ -12,3 +12,11 @@ target_compile_definitions(ahcsim_tests PRIVATE
 add_dependencies(ahcsim_tests ahcsim)
 gtest_discover_tests(ahcsim_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600)
+
+# A real single-node Slurm cluster (Debian's slurm-wlm and munge), started, used and torn down by
+# the script: a 4-case sweep as a 2-task job array, merged and compared with a local run. Needs
+# root, as CI runs it; it is not skipped. `ctest -L slurm` runs it alone.
+add_test(NAME slurm_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:ahcsim>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES LABELS "slurm" TIMEOUT 900)

@@ -37,7 +37,11 @@ extern "C" void OnSigint(int) {
 
 class SigintGuard {
  public:
-  SigintGuard() { previous_ = std::signal(SIGINT, OnSigint); }
+  // A process started with SIGINT ignored (a background job) keeps ignoring it.
+  SigintGuard() {
+    previous_ = std::signal(SIGINT, OnSigint);
+    if (previous_ == SIG_IGN) std::signal(SIGINT, SIG_IGN);
+  }
   ~SigintGuard() { std::signal(SIGINT, previous_); }
   SigintGuard(const SigintGuard&) = delete;
   SigintGuard& operator=(const SigintGuard&) = delete;

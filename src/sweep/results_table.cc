@@ -1,5 +1,6 @@
 #include "sweep/results_table.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -30,6 +31,25 @@ std::optional<double> ParseNumber(const std::string& text) {
   return v;
 }
 
+// Onsets of `type` at or after metrics_settle_s: the run's count less the listed ones before
+// it. The summary lists the first MetricsAccumulator::kMaxEventsPerType onsets of each type in
+// time order; if all of those lie before the settle time, the earlier ones are not all known
+// and every unlisted onset counts as late (an upper bound: a case can only look worse).
+std::optional<double> EventsAfterSettle(const nlohmann::ordered_json& summary,
+                                        const std::string& type) {
+  if (!summary.is_object() || !summary.contains("event_counts") || !summary.contains("events") ||
+      !summary.at("events").is_array())
+    return std::nullopt;
+  const std::optional<double> total = NumberOf(summary.at("event_counts"), type);
+  const std::optional<double> settle = NumberOf(summary, "metrics_settle_s");
+  if (!total || !settle) return std::nullopt;
+  double early = 0;
+  for (const auto& e : summary.at("events"))
+    if (e.is_object() && e.value("type", "") == type && NumberOf(e, "time_s").value_or(0) < *settle)
+      ++early;
+  return std::max(0.0, *total - early);
+}
+
 }  // namespace
 
 const std::vector<std::string>& MetricColumns() {
@@ -51,6 +71,7 @@ const std::vector<std::string>& EventColumns() {
   static const std::vector<std::string> kColumns = [] {
     std::vector<std::string> c;
     for (const auto& t : kEventTypes) c.push_back(t + "_events");
+    for (const auto& t : kEventTypes) c.push_back(t + "_events_after_settle");
     return c;
   }();
   return kColumns;
@@ -98,6 +119,8 @@ ResultsRow MakeResultsRow(const Manifest& m, const ManifestCase& c, const CaseRe
                                             : nlohmann::ordered_json();
   for (std::size_t i = 0; i < kEventTypes.size(); ++i)
     number(EventColumns()[i], NumberOf(counts, kEventTypes[i]));
+  for (std::size_t i = 0; i < kEventTypes.size(); ++i)
+    number(EventColumns()[kEventTypes.size() + i], EventsAfterSettle(r.summary, kEventTypes[i]));
   return row;
 }
 

@@ -1,7 +1,7 @@
 // results.csv: one row per case that has a result, in case-index order (never completion order,
 // so -j 1 and -j 8, sharded or not, give the same bytes):
 //   case_index, case_id, status, <parameter keys>, <metrics>, relief_pressure_Pa,
-//   <event counts>, [operable], error
+//   <event counts>, <event counts after settle>, [operable], error
 // Numbers in shortest round-trip form; a cell is empty when the case has no such value (e.g.
 // metrics of a case refused as bad input). wall_time_s and realtime_factor vary run to run and
 // stay in DIR/cases/<id>.json only.
@@ -19,7 +19,9 @@ namespace ahcsim {
 
 // The summary.json numbers copied into each row.
 const std::vector<std::string>& MetricColumns();
-// "<type>_events" for each summary event_counts type (end_stop, relief, cavitation, ...).
+// "<type>_events" for each summary event_counts type (end_stop, relief, cavitation, ...) over
+// the whole run, then "<type>_events_after_settle": those at or after metrics.settle_s, in the
+// window the metrics describe (a start transient is not the sea state's fault).
 const std::vector<std::string>& EventColumns();
 // Names a criterion may use: metrics, relief_pressure_Pa, event counts, numeric parameters.
 std::vector<std::string> CriterionColumns(const std::vector<std::string>& parameter_keys);

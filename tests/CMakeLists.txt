@@ -20,3 +20,10 @@ add_test(NAME regress_suite
                  --junit ${CMAKE_BINARY_DIR}/regress-junit.xml -o ${CMAKE_BINARY_DIR}/regress
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(regress_suite PROPERTIES TIMEOUT 600)
+# A real single-node Slurm cluster (Debian's slurm-wlm and munge), started, used and torn down by
+# the script: a 4-case sweep as a 2-task job array, merged and compared with a local run. Needs
+# root, as CI runs it; it is not skipped. `ctest -L slurm` runs it alone.
+add_test(NAME slurm_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:ahcsim>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES LABELS "slurm" TIMEOUT 900)

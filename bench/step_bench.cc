@@ -14,7 +14,9 @@
 //   cosim       Simulation::Step without a record: + plugin, controller and sensors.
 //   record      Simulation::Step with a StepRecord and the metrics accumulator, as `ahcsim run`
 //               does every step (CSV excluded: see BM_Run).
-// Counters: <stage>_us (µs per macro step) and <stage>_x (real-time factor of that stage alone),
+// Batches are timed in thread CPU time (robust against other jobs on a shared machine; equal to
+// wall time on an idle one). Counters: <stage>_us (µs per macro step) and <stage>_x (real-time
+// factor of that stage alone),
 // plus the ratios pcs_overhead = (cosim − coupled or prescribed)/bare (plugin + controller +
 // sensors, the issue's ≤ 25% target) and cosim_over_bare = cosim/bare.
 //
@@ -26,6 +28,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -39,11 +42,20 @@
 #include "cosim/simulation.h"
 #include "metrics/metrics.h"
 #include "vessel/prescribed_motion.h"
+#include "vessel/vessel_motion_stepper.h"
 
 namespace {
 
 using namespace ahcsim;
 using Clock = std::chrono::steady_clock;
+
+// CPU time of the calling thread: on a shared machine other jobs stretch the wall time of a batch
+// (descheduling) but hardly its CPU time. The stages are single-threaded.
+double ThreadSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 constexpr int kBatchSteps = 1000;     // 1 s of simulated time at the default 1 ms step
 constexpr double kWarmUp_s = 30.0;    // past the start transients, into steady operation
@@ -80,6 +92,8 @@ class StageRunner {
                       config.crane->crane_joints.end());
       vessel_ = std::make_unique<PrescribedVessel>(m_, joints);
       coupling_ = std::make_unique<PayloadCoupling>(m_, config.crane->coupling);
+      stepper_ = std::make_unique<VesselMotionStepper>(*config.crane->vessel_motion, dt());
+      stepper_state_.assign(static_cast<std::size_t>(stepper_->state_size()), 0.0);
     } else {
       vessel_ = std::make_unique<PrescribedVessel>(m_, std::vector{config.vessel_joint});
     }
@@ -108,19 +122,19 @@ class StageRunner {
   // Each returns the wall time of kBatchSteps steps from the snapshot.
   double Bare() {
     mj_copyData(work_, m_, snapshot_);
-    const auto t0 = Clock::now();
+    const double t0 = ThreadSeconds();
     for (int i = 0; i < kBatchSteps; ++i) mj_step(m_, work_);
     return Seconds(t0);
   }
   double Prescribed(bool with_coupling) {
     mj_copyData(work_, m_, with_coupling ? coupled_snapshot_ : snapshot_);
     const std::int64_t k0 = sim_.StepIndex(work_);
-    const auto t0 = Clock::now();
+    const double t0 = ThreadSeconds();
     for (int i = 0; i < kBatchSteps; ++i) {
       const double t = static_cast<double>(k0 + i) * dt();
       double q[PrescribedVessel::kMaxJoints] = {}, qd[PrescribedVessel::kMaxJoints] = {},
              qacc[PrescribedVessel::kMaxJoints] = {};
-      Targets(t, q, qd, qacc);
+      Targets(k0 + i, q, qd, qacc);
       vessel_->SetState(work_, q, qd);
       mju_zero(work_->qfrc_applied, m_->nv);
       mj_step1(m_, work_);
@@ -134,7 +148,7 @@ class StageRunner {
   double Cosim(bool record) {
     mj_copyData(work_, m_, snapshot_);
     MetricsAccumulator metrics(sim_, 0.0, 1.0);
-    const auto t0 = Clock::now();
+    const double t0 = ThreadSeconds();
     for (int i = 0; i < kBatchSteps; ++i) {
       if (record) {
         sim_.Step(work_, &record_);
@@ -149,28 +163,28 @@ class StageRunner {
   }
 
  private:
-  static double Seconds(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  }
+  static double Seconds(double t0) { return ThreadSeconds() - t0; }
   std::span<double> CouplingState(mjData* d) const {
     return {d->userdata, static_cast<std::size_t>(coupling_->state_size())};
   }
-  // The vessel targets exactly as Simulation::VesselTargets computes them.
-  void Targets(double t, double* q, double* qd, double* qacc) const {
+  // The vessel targets of step k as Simulation::StepVesselTargets computes them.
+  void Targets(std::int64_t k, double* q, double* qd, double* qacc) {
     const SimulationConfig& config = sim_.config();
     if (config.crane) {
-      const VesselPose now = config.crane->vessel_motion->At(t);
-      const VesselPose next = config.crane->vessel_motion->At(t + dt());
+      VesselPose now;
+      double next_velocity[kNumDof];
+      stepper_->Step(k, stepper_state_, &now, next_velocity);
       for (int i = 0; i < 3; ++i) {
         q[i] = now.position_m[i];
         q[3 + i] = now.euler_rad[i];
       }
       for (int i = 0; i < 6; ++i) {
         qd[i] = now.velocity[i];
-        qacc[i] = (next.velocity[i] - now.velocity[i]) / dt();
+        qacc[i] = (next_velocity[i] - now.velocity[i]) / dt();
       }
       return;
     }
+    const double t = static_cast<double>(k) * dt();
     const HeaveSample now = config.heave->At(t);
     const HeaveSample next = config.heave->At(t + dt());
     q[0] = now.x_m;
@@ -182,6 +196,8 @@ class StageRunner {
   const mjModel* m_ = nullptr;
   std::unique_ptr<PrescribedVessel> vessel_;
   std::unique_ptr<PayloadCoupling> coupling_;
+  std::unique_ptr<VesselMotionStepper> stepper_;
+  std::vector<double> stepper_state_;
   mjData* snapshot_ = nullptr;
   mjData* coupled_snapshot_ = nullptr;
   mjData* work_ = nullptr;

@@ -28,10 +28,12 @@ double ClampSpool(double x, const CylinderParams& p) {
 }  // namespace
 
 namespace {
-// The continuity equations, with or without the relief/anti-cavitation flows.
+// The continuity equations, with or without the relief/anti-cavitation flows; the valve's
+// flow slopes (for the stiffness estimate and signals) only when asked for.
+enum class Slopes { kSkip, kCompute };
 FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, double command,
                                const CylinderParams& p, FluidFlows* flows_out,
-                               bool with_pressure_valves);
+                               bool with_pressure_valves, Slopes slopes = Slopes::kSkip);
 }  // namespace
 
 double EffectiveSpool(const FluidState& s, double command, const CylinderParams& p) {
@@ -43,9 +45,11 @@ namespace {
 
 FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, double command,
                                const CylinderParams& p, FluidFlows* flows_out,
-                               bool with_pressure_valves) {
+                               bool with_pressure_valves, Slopes slopes) {
   FluidFlows f{};
-  f.valve = ComputeValveFlows(EffectiveSpool(s, command, p), s.P_i_Pa, s.P_o_Pa, p.valve);
+  const double x_v = EffectiveSpool(s, command, p);
+  f.valve = slopes == Slopes::kCompute ? ComputeValveFlows(x_v, s.P_i_Pa, s.P_o_Pa, p.valve)
+                                       : ComputeValveFlowRates(x_v, s.P_i_Pa, s.P_o_Pa, p.valve);
   f.Q_leak_m3_per_s = p.C_ip_m3_per_s_Pa * (s.P_i_Pa - s.P_o_Pa);
   if (p.relief_enabled && with_pressure_valves) {
     f.Q_relief_i_m3_per_s =
@@ -92,13 +96,13 @@ FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, doub
 
 FluidState FluidDerivative(double x_p, double v_p, const FluidState& s, double command,
                            const CylinderParams& p, FluidFlows* flows_out) {
-  return FluidDerivativeImpl(x_p, v_p, s, command, p, flows_out, true);
+  return FluidDerivativeImpl(x_p, v_p, s, command, p, flows_out, true, Slopes::kCompute);
 }
 
 int ChooseSubsteps(double x_p, const FluidState& s, double command, double dt_s,
                    const CylinderParams& p) {
   FluidFlows f{};
-  FluidDerivativeImpl(x_p, 0.0, s, command, p, &f, false);
+  FluidDerivativeImpl(x_p, 0.0, s, command, p, &f, false, Slopes::kCompute);
   const double V_i = Guarded(PistonVolume_m3(x_p, p), p.V_i_dead_m3);
   const double V_o = Guarded(RodVolume_m3(x_p, p), p.V_o_dead_m3);
   double conductance_i = std::abs(f.valve.dQi_dPi) + p.C_ip_m3_per_s_Pa;

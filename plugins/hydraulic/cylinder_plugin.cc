@@ -23,6 +23,9 @@ NumericAttribute Switch(std::string key, double def, std::string description) {
   return {std::move(key), "0|1", def, 0.0, 1.0, true, true, std::move(description)};
 }
 
+// Indices of HydraulicCylinderSpec().signals that Signal reads directly.
+enum SignalIndex : int { kSignalStroke = 0, kSignalStrokeRate = 1, kSignalPi = 2, kSignalPo = 3 };
+
 // Forces along the joint axis (positive = extension = pays line out), in N.
 struct AxialForces {
   double hydraulic_N = 0, friction_N = 0, drag_N = 0, buoyancy_N = 0, gas_N = 0, end_stop_N = 0;
@@ -40,6 +43,8 @@ class CylinderInstance final : public PluginInstance {
                double dt_s) const override;
   void Signals(const mjModel* m, const mjData* d, std::span<const mjtNum> state,
                std::span<double> out) const override;
+  double Signal(const mjModel* m, const mjData* d, std::span<const mjtNum> state,
+                int index) const override;
   int InputIndex(const std::string& name) const override {
     return name == "spool_command" ? kStateCommand : -1;
   }
@@ -233,6 +238,23 @@ void CylinderInstance::Signals(const mjModel* m, const mjData* d, std::span<cons
       s[kStateSubsteps],
   };
   std::copy(std::begin(values), std::end(values), out.begin());
+}
+
+// The first four signals are joint and state values: read directly, without flows or forces.
+double CylinderInstance::Signal(const mjModel* m, const mjData* d, std::span<const mjtNum> s,
+                                int index) const {
+  switch (index) {
+    case kSignalStroke:
+      return Stroke(d);
+    case kSignalStrokeRate:
+      return StrokeRate(d);
+    case kSignalPi:
+      return s[kStatePi];
+    case kSignalPo:
+      return s[kStatePo];
+    default:
+      return PluginInstance::Signal(m, d, s, index);
+  }
 }
 
 std::unique_ptr<PluginInstance> Create(const mjModel* m, const InstanceConfig& c) {

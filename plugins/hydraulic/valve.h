@@ -19,11 +19,14 @@ struct ValveFlows {
 };
 
 // sroot(Δ) = Δ / (Δ² + δ²)^¼: sign(Δ)·√|Δ| for |Δ| ≫ δ, linear (laminar) through Δ = 0.
+// The quarter power is evaluated as √√(·), within 2 ulp of std::pow and a few times faster.
 double RegularisedSqrt(double dp_Pa, double laminar_dp_Pa);
 double RegularisedSqrtSlope(double dp_Pa, double laminar_dp_Pa);
 
-// (x_v, P_i, P_o) => chamber flows. x_v ≥ 0 connects supply→i and o→tank; x_v < 0 i→tank and
-// supply→o.
+// (x_v, P_i, P_o) => chamber flows and their slopes. x_v ≥ 0 connects supply→i and o→tank;
+// x_v < 0 i→tank and supply→o.
 ValveFlows ComputeValveFlows(double x_v, double P_i_Pa, double P_o_Pa, const ValveParams& p);
+// The same flows without the slopes (dQi_dPi = dQo_dPo = 0), for the integrator's stages.
+ValveFlows ComputeValveFlowRates(double x_v, double P_i_Pa, double P_o_Pa, const ValveParams& p);
 
 }  // namespace ahcsim::hydraulic

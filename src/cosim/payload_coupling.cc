@@ -36,19 +36,7 @@ PayloadCoupling::PayloadCoupling(const mjModel* m, PayloadCouplingConfig config)
     throw ConfigError("model: payload body '" + config_.payload_body + "' needs a free joint");
   payload_qpos_ = m->jnt_qposadr[jnt];
   payload_dof_ = m->jnt_dofadr[jnt];
-}
-
-hydro::WaterState PayloadCoupling::Water(double x, double y, double z, double t) const {
-  hydro::WaterState w{};
-  w.density_kg_per_m3 = config_.water_density_kg_per_m3;
-  if (!config_.waves) return w;
-  const WaveKinematics k = config_.waves->Kinematics(x, y, z, t);
-  w.surface_z_m = k.elevation_m;
-  for (int i = 0; i < 3; ++i) {
-    w.velocity_m_per_s[i] = k.velocity_m_per_s[i];
-    w.acceleration_m_per_s2[i] = k.acceleration_m_per_s2[i];
-  }
-  return w;
+  if (config_.waves && config_.hydrodynamics) tracker_.emplace(*config_.waves);
 }
 
 void PayloadCoupling::Reset(const mjModel* m, mjData* d, std::span<double> state) const {
@@ -77,6 +65,7 @@ void PayloadCoupling::Reset(const mjModel* m, mjData* d, std::span<double> state
   const double b[3] = {a[0], a[1], d->site_xpos[3 * lift_site_ + 2]};
   line_.Reset(a, b, state.first(line_.state_size()));
   for (int i = 0; i < kLagSlots; ++i) state[line_.state_size() + i] = 0.0;
+  for (double& c : Cache(state)) c = 0.0;  // no previous wave query
 }
 
 CouplingReport PayloadCoupling::Apply(const mjModel* m, mjData* d, double t,
@@ -108,13 +97,23 @@ CouplingReport PayloadCoupling::Apply(const mjModel* m, mjData* d, double t,
     body.centre_m[i] = d->xpos[3 * payload_body_ + i];
     body.velocity_m_per_s[i] = v6[3 + i];
   }
-  // Water at the centre of buoyancy of the wetted part, against the local surface.
-  const double surface =
-      config_.waves ? config_.waves->Elevation_m(body.centre_m[0], body.centre_m[1], t) : 0.0;
+  // Water at the centre of buoyancy of the wetted part, against the local surface (the centre
+  // of buoyancy has the centre's x, y).
+  hydro::WaterState water{};
+  water.density_kg_per_m3 = config_.water_density_kg_per_m3;
   double cob[3];
-  hydro_.CentreOfBuoyancy(body.centre_m, surface, cob);
-  hydro::WaterState water = Water(cob[0], cob[1], cob[2], t);
-  water.surface_z_m = surface;
+  if (tracker_) {
+    const std::span<double> cache = Cache(state);
+    water.surface_z_m = tracker_->Elevation_m(body.centre_m[0], body.centre_m[1], t, cache);
+    hydro_.CentreOfBuoyancy(body.centre_m, water.surface_z_m, cob);
+    const WaveKinematics k = tracker_->Kinematics(cob[2], cache);
+    for (int i = 0; i < 3; ++i) {
+      water.velocity_m_per_s[i] = k.velocity_m_per_s[i];
+      water.acceleration_m_per_s2[i] = k.acceleration_m_per_s2[i];
+    }
+  } else {
+    hydro_.CentreOfBuoyancy(body.centre_m, 0.0, cob);  // still water
+  }
   const double* lagged = state.data() + line_.state_size();
   const hydro::HydroForces h = hydro_.ComputeWithLaggedAcceleration(body, water, lagged);
   mj_applyFT(m, d, h.force_N, zero, h.centre_of_buoyancy_m, payload_body_, d->qfrc_applied);

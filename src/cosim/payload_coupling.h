@@ -2,18 +2,21 @@
 // MuJoCo for the full crane: line end A is a site on the compensator rod, end B a site on the
 // free payload body; line and wave loads enter as generalised forces (mj_applyFT) in
 // qfrc_applied. Immutable after construction; its integrated state (line nodes, unstretched
-// length, the payload's lagged acceleration) lives in a span of mjData::userdata.
+// length, the payload's lagged acceleration) and the wave-kinematics cache at the payload
+// (WaveKinematicsTracker) live in a span of mjData::userdata.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
 #include "cosim/hoist_line.h"
 #include "hydro/payload_hydro.h"
 #include "sea/wave_field.h"
+#include "sea/wave_kinematics_tracker.h"
 
 namespace ahcsim {
 
@@ -43,7 +46,10 @@ class PayloadCoupling {
  public:
   // Throws ConfigError naming the missing site/body, std::invalid_argument from the modules.
   PayloadCoupling(const mjModel* m, PayloadCouplingConfig config);
-  int state_size() const { return line_.state_size() + kLagSlots; }
+  int state_size() const { return integrated_state_size() + cache_size(); }
+  // The leading part of the state that is integrated (line, lagged acceleration); the rest is a
+  // cache of the wave kinematics, recomputed from the sea when invalid.
+  int integrated_state_size() const { return line_.state_size() + kLagSlots; }
   // After the vessel and rod are placed and kinematics computed: puts the payload below the
   // rod end at the line's static stretch, at rest, and resets the line.
   void Reset(const mjModel* m, mjData* d, std::span<double> state) const;
@@ -55,10 +61,14 @@ class PayloadCoupling {
 
  private:
   static constexpr int kLagSlots = 3;
-  hydro::WaterState Water(double x, double y, double z, double t) const;
+  int cache_size() const { return tracker_ ? tracker_->state_size() : 0; }
+  std::span<double> Cache(std::span<double> state) const {
+    return state.subspan(static_cast<std::size_t>(integrated_state_size()));
+  }
   PayloadCouplingConfig config_;
   HoistLine line_;
   hydro::PayloadHydro hydro_;
+  std::optional<WaveKinematicsTracker> tracker_;  // waves at the payload, step by step
   int rod_site_ = -1, lift_site_ = -1, rod_body_ = -1, payload_body_ = -1;
   int payload_qpos_ = 0, payload_dof_ = 0;
 };

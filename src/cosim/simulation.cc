@@ -9,7 +9,6 @@ namespace ahcsim {
 
 namespace {
 
-constexpr std::size_t kMaxSignals = 32;
 // A chamber pressure beyond this magnitude is not a physical state of any oil hydraulic system.
 constexpr double kPressureBound_Pa = 1e9;
 
@@ -86,6 +85,8 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
                           config_.crane->crane_joints.end());
       vessel_ = std::make_unique<PrescribedVessel>(model_, prescribed);
       coupling_ = std::make_unique<PayloadCoupling>(model_, config_.crane->coupling);
+      vessel_stepper_ =
+          std::make_unique<VesselMotionStepper>(*config_.crane->vessel_motion, config_.timestep_s);
       tip_site_ = mj_name2id(model_, mjOBJ_SITE, config_.crane->tip_site.c_str());
       mru_site_ = mj_name2id(model_, mjOBJ_SITE, config_.crane->mru_site.c_str());
       if (tip_site_ < 0 || mru_site_ < 0)
@@ -100,8 +101,9 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
     controller_adr_ = 0;
     sensor_adr_ = config_.controller->state_size();
     coupling_adr_ = sensor_adr_ + sensors_->state_size();
-    plugins_ = BindPlugins(registry, model_, config_.plugin_overrides,
-                           coupling_adr_ + (coupling_ ? coupling_->state_size() : 0));
+    vessel_cache_adr_ = coupling_adr_ + (coupling_ ? coupling_->state_size() : 0);
+    plugins_adr_ = vessel_cache_adr_ + (vessel_stepper_ ? vessel_stepper_->state_size() : 0);
+    plugins_ = BindPlugins(registry, model_, config_.plugin_overrides, plugins_adr_);
     cylinder_index_ = plugins_.size();
     for (std::size_t i = 0; i < plugins_.size(); ++i)
       if (plugins_[i].name == config_.cylinder_instance) cylinder_index_ = i;
@@ -109,11 +111,15 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
       throw ConfigError(config_.model_path + ": no plugin instance named '" +
                         config_.cylinder_instance + "'");
     const auto& specs = plugin_signal_specs();
-    if (specs.size() > kMaxSignals) throw ConfigError("plugin publishes too many signals");
+    if (specs.size() > kMaxPluginSignals) throw ConfigError("plugin publishes too many signals");
     sig_x_p_ = signal_index("x_p_m");
     sig_v_p_ = signal_index("v_p_m_per_s");
     sig_P_i_ = signal_index("P_i_Pa");
     sig_P_o_ = signal_index("P_o_Pa");
+    const int command_slot = cylinder().impl->InputIndex("spool_command");
+    if (command_slot < 0)
+      throw ConfigError("plugin " + cylinder().spec->name + " has no input spool_command");
+    command_adr_ = cylinder().state_adr + command_slot;
     if (coupling_) {
       // The tracking target is referred to the tip's height at t = 0.
       mjData* scratch = MakeData();
@@ -209,6 +215,27 @@ void Simulation::VesselTargets(double t, double* q, double* qd, double* qacc,
   qacc[0] = (next.v_m_per_s - now.v_m_per_s) / dt;
 }
 
+void Simulation::StepVesselTargets(std::int64_t k, mjData* d, double* q, double* qd, double* qacc,
+                                   VesselPose* pose) const {
+  if (!vessel_stepper_) {
+    VesselTargets(static_cast<double>(k) * config_.timestep_s, q, qd, qacc, pose);
+    return;
+  }
+  const std::span<double> cache{d->userdata + vessel_cache_adr_,
+                                static_cast<std::size_t>(vessel_stepper_->state_size())};
+  double next_velocity[kNumDof];
+  vessel_stepper_->Step(k, cache, pose, next_velocity);
+  for (int i = 0; i < 3; ++i) {
+    q[i] = pose->position_m[i];
+    q[3 + i] = pose->euler_rad[i];
+  }
+  for (int i = 0; i < kNumDof; ++i) {
+    qd[i] = pose->velocity[i];
+    qacc[i] = (next_velocity[i] - pose->velocity[i]) / config_.timestep_s;
+  }
+  for (int i = kNumDof; i < vessel_->size(); ++i) q[i] = qd[i] = qacc[i] = 0.0;  // locked crane
+}
+
 void Simulation::PrescribeVessel(mjData* d, double t_s) const {
   double q[PrescribedVessel::kMaxJoints], qd[PrescribedVessel::kMaxJoints],
       qacc[PrescribedVessel::kMaxJoints];
@@ -253,13 +280,12 @@ PlantTruth Simulation::MruTruthWithPlant(const mjData* d, double t, const Vessel
     truth.roll_accel_rad_per_s2 = p.acceleration[3];
     truth.pitch_accel_rad_per_s2 = p.acceleration[4];
   }
-  std::array<double, kMaxSignals> sig{};
   const BoundInstance& cyl = cylinder();
-  cyl.impl->Signals(model_, d, cyl.State(d), sig);
-  truth.stroke_m = sig[sig_x_p_];
-  truth.stroke_rate_m_per_s = sig[sig_v_p_];
-  truth.P_i_Pa = sig[sig_P_i_];
-  truth.P_o_Pa = sig[sig_P_o_];
+  const auto state = cyl.State(d);
+  truth.stroke_m = cyl.impl->Signal(model_, d, state, sig_x_p_);
+  truth.stroke_rate_m_per_s = cyl.impl->Signal(model_, d, state, sig_v_p_);
+  truth.P_i_Pa = cyl.impl->Signal(model_, d, state, sig_P_i_);
+  truth.P_o_Pa = cyl.impl->Signal(model_, d, state, sig_P_o_);
   return truth;
 }
 
@@ -270,7 +296,7 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
   double q[PrescribedVessel::kMaxJoints], qd[PrescribedVessel::kMaxJoints],
       qacc[PrescribedVessel::kMaxJoints];
   VesselPose pose{};  // evaluated once per step: the sum over wave components is the cost
-  VesselTargets(t, q, qd, qacc, &pose);
+  StepVesselTargets(k, d, q, qd, qacc, &pose);
   vessel_->SetState(d, q, qd);
   mju_zero(d->qfrc_applied, model_->nv);
   mj_step1(model_, d);
@@ -282,7 +308,7 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
   const Measurements meas = sensors_->Measure(k, truth, sensor_state);
   std::span<double> ctrl_state{d->userdata + controller_adr_,
                                static_cast<std::size_t>(config_.controller->state_size())};
-  mjtNum& command = d->userdata[cyl.state_adr + cyl.impl->InputIndex("spool_command")];
+  mjtNum& command = d->userdata[command_adr_];
   if (k == 0) config_.controller->Reset(meas, ctrl_state);
   if (k % controller_period_steps_ == 0)
     command = config_.controller->Command(meas, ctrl_state, controller_period_steps_ * dt);
@@ -322,9 +348,13 @@ void Simulation::CheckState(const mjData* d) const {
     if (!std::isfinite(d->qpos[i])) throw DivergenceError(d->time, "non-finite qpos");
   for (int i = 0; i < model_->nv; ++i)
     if (!std::isfinite(d->qvel[i])) throw DivergenceError(d->time, "non-finite qvel");
-  for (int i = 0; i < model_->nuserdata; ++i)
-    if (!std::isfinite(d->userdata[i]))
-      throw DivergenceError(d->time, "non-finite plugin, sensor or controller state");
+  // Integrated state only: the caches follow from qpos and time (a bad one shows in qacc).
+  const int integrated_end =
+      coupling_ ? coupling_adr_ + coupling_->integrated_state_size() : coupling_adr_;
+  for (const auto& [begin, end] : {std::pair{0, integrated_end}, {plugins_adr_, model_->nuserdata}})
+    for (int i = begin; i < end; ++i)
+      if (!std::isfinite(d->userdata[i]))
+        throw DivergenceError(d->time, "non-finite plugin, sensor or controller state");
   const auto s = cylinder().State(d);
   for (int idx : {0, 1})
     if (std::abs(s[idx]) > kPressureBound_Pa)

@@ -20,6 +20,7 @@
 #include "sensors/sensor_layer.h"
 #include "vessel/prescribed_motion.h"
 #include "vessel/vessel_motion.h"
+#include "vessel/vessel_motion_stepper.h"
 
 namespace ahcsim {
 
@@ -116,8 +117,11 @@ class Simulation {
     return {d->userdata + coupling_adr_, static_cast<std::size_t>(coupling_->state_size())};
   }
   // Vessel joint targets at t: positions, velocities, and the exact velocity change to t + dt.
-  // `pose` (may be null) receives the full-crane vessel pose at t.
+  // `pose` (may be null) receives the full-crane vessel pose at t. Direct evaluation, any t.
   void VesselTargets(double t, double* q, double* qd, double* qacc, VesselPose* pose) const;
+  // The same for macro step k of d, through the phasor recurrence cached in d's userdata.
+  void StepVesselTargets(std::int64_t k, mjData* d, double* q, double* qd, double* qacc,
+                         VesselPose* pose) const;
   // True crane-tip heave (1-DOF: the vessel heave) after kinematics at t.
   HeaveSample TipHeave(const mjData* d, double t, const VesselPose& pose) const;
 
@@ -129,13 +133,18 @@ class Simulation {
   std::size_t cylinder_index_ = 0;
   std::unique_ptr<PrescribedVessel> vessel_;
   std::unique_ptr<PayloadCoupling> coupling_;
+  std::unique_ptr<VesselMotionStepper> vessel_stepper_;  // full crane only
   int coupling_adr_ = 0, tip_site_ = -1, mru_site_ = -1;
+  // userdata: [controller | sensors | coupling | vessel motion cache | plugins]; the caches
+  // (the tail of the coupling's span, the vessel cache) are not integrated state.
+  int vessel_cache_adr_ = 0, plugins_adr_ = 0;
   double tip_z0_m_ = 0;
   std::unique_ptr<SensorLayer> sensors_;
   int controller_adr_ = 0, sensor_adr_ = 0, payload_body_ = -1, cylinder_joint_ = -1;
   double x_h0_m_ = 0;  // x_h(0), for the tracking target
   int controller_period_steps_ = 1;
   int sig_x_p_ = 0, sig_v_p_ = 0, sig_P_i_ = 0, sig_P_o_ = 0;
+  int command_adr_ = 0;  // userdata index of the cylinder's spool_command input
 };
 
 // Installs a MuJoCo error handler that throws instead of exiting the process (idempotent).

@@ -23,27 +23,30 @@ std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   return 0;
 }
 
+template <class DetailFn>
 void MetricsAccumulator::Onset(bool active, bool* was_active, double t, const char* type,
-                               const std::string& detail) {
+                               DetailFn detail) {
   if (active && !*was_active) {
     auto it = std::find_if(counts_.begin(), counts_.end(),
                            [&](const auto& c) { return c.first == type; });
     if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
-    if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, detail});
+    if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, std::string(detail())});
   }
   *was_active = active;
 }
 
 void MetricsAccumulator::Add(const StepRecord& r) {
   const auto& s = r.plugin_signals;
+  const auto text = [](const char* fixed) { return [fixed] { return fixed; }; };
   Onset(s[sig_end_stop_] != 0.0, &in_end_stop_, r.time_s, "end_stop",
-        s[sig_x_p_] > 0 ? "extended stop" : "retracted stop");
-  Onset(s[sig_relief_] > 0.0, &in_relief_, r.time_s, "relief", "relief valve opened");
+        text(s[sig_x_p_] > 0 ? "extended stop" : "retracted stop"));
+  Onset(s[sig_relief_] > 0.0, &in_relief_, r.time_s, "relief", text("relief valve opened"));
   Onset(s[sig_anticav_] > 0.0, &in_cavitation_, r.time_s, "cavitation",
-        "chamber below makeup pressure; anti-cavitation valve opened");
-  Onset(r.line.slack, &in_slack_, r.time_s, "slack_line", "hoist line went slack");
-  Onset(r.line.snap, &in_snap_, r.time_s, "snap_load",
-        "line tension " + FormatNumber(r.line.max_tension_N) + " N above the snap threshold");
+        text("chamber below makeup pressure; anti-cavitation valve opened"));
+  Onset(r.line.slack, &in_slack_, r.time_s, "slack_line", text("hoist line went slack"));
+  Onset(r.line.snap, &in_snap_, r.time_s, "snap_load", [&r] {
+    return "line tension " + FormatNumber(r.line.max_tension_N) + " N above the snap threshold";
+  });
   if (r.time_s < settle_s_ - 1e-12) return;
 
   const double payload = r.payload_z_m, tip = r.heave.x_m;

@@ -44,7 +44,10 @@ class MetricsAccumulator {
   static constexpr int kMaxEventsPerType = 50;
 
  private:
-  void Onset(bool active, bool* was_active, double t, const char* type, const std::string& detail);
+  // Logs an event when `active` rises; `detail()` builds its text only then, so a step with no
+  // onset formats and allocates nothing.
+  template <class DetailFn>
+  void Onset(bool active, bool* was_active, double t, const char* type, DetailFn detail);
 
   double settle_s_, spool_limit_, dt_s_;
   int sig_P_i_, sig_P_o_, sig_supply_power_, sig_relief_, sig_anticav_, sig_end_stop_, sig_x_p_;

@@ -1,5 +1,6 @@
 #include "plugin/registry.h"
 
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -15,6 +16,13 @@ bool NumericAttribute::InRange(double v) const {
 std::string NumericAttribute::RangeText() const {
   return std::string(min_inclusive ? "[" : "(") + FormatNumber(min) + ", " + FormatNumber(max) +
          (max_inclusive ? "]" : ")");
+}
+
+double PluginInstance::Signal(const mjModel* m, const mjData* d, std::span<const mjtNum> state,
+                              int index) const {
+  std::array<double, kMaxPluginSignals> all{};
+  Signals(m, d, state, all);
+  return all[static_cast<std::size_t>(index)];
 }
 
 double InstanceConfig::Number(const std::string& key) const {
@@ -43,6 +51,9 @@ const TextAttribute* PluginSpec::FindText(const std::string& key) const {
 
 void PluginRegistry::Register(PluginSpec spec) {
   if (Find(spec.name)) throw ConfigError("plugin " + spec.name + " registered twice");
+  if (spec.signals.size() > kMaxPluginSignals)
+    throw ConfigError("plugin " + spec.name + " publishes more than " +
+                      std::to_string(kMaxPluginSignals) + " signals");
   specs_.push_back(std::move(spec));
 }
 

@@ -77,6 +77,9 @@ struct SignalSpec {
   std::string description;
 };
 
+// Most signals an instance may publish (PluginSpec::signals).
+inline constexpr std::size_t kMaxPluginSignals = 32;
+
 // The behaviour of one bound instance. Mirrors mjpPlugin's reset/compute/advance; the per-instance
 // object is immutable after creation and holds only configuration and resolved model ids.
 class PluginInstance {
@@ -92,6 +95,11 @@ class PluginInstance {
   // (qpos, qvel, state) => published signals, in the order of PluginSpec::signals.
   virtual void Signals(const mjModel* m, const mjData* d, std::span<const mjtNum> state,
                        std::span<double> out) const = 0;
+  // (qpos, qvel, state) => signal `index` of PluginSpec::signals alone, for callers that need a
+  // few of them every step (the sensor truth). The default evaluates all of Signals; instances
+  // override it for signals they read directly (joint or state values).
+  virtual double Signal(const mjModel* m, const mjData* d, std::span<const mjtNum> state,
+                        int index) const;
   // Index of an input slot in the state (e.g. the valve command), or -1.
   virtual int InputIndex(const std::string& input_name) const = 0;
 };

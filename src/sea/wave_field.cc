@@ -104,7 +104,7 @@ WaveField::WaveField(std::vector<WaveComponent> components, double mean_heading_
     const double k = WaveNumber_rad_per_m(c.omega_rad_per_s, depth_m_, g_m_per_s2_);
     wave_number_rad_per_m_[i] = k;
     heading_rad_[i] = beta;
-    Precomputed& p = terms_[i];
+    Term& p = terms_[i];
     p.amplitude_m = c.amplitude_m;
     p.omega_rad_per_s = c.omega_rad_per_s;
     p.phase_rad = c.phase_rad;
@@ -140,7 +140,7 @@ WaveField WaveField::Regular(double amplitude_m, double period_s, double phase_r
 // (x, y, t) => η = Σ a cos(ωt − k·x + φ).
 double WaveField::Elevation_m(double x_m, double y_m, double t_s) const {
   double eta_m = 0.0;
-  for (const Precomputed& p : terms_) {
+  for (const Term& p : terms_) {
     const double theta =
         p.omega_rad_per_s * t_s - (p.kx_rad_per_m * x_m + p.ky_rad_per_m * y_m) + p.phase_rad;
     eta_m += p.amplitude_m * std::cos(theta);
@@ -164,7 +164,7 @@ WaveKinematics WaveField::Kinematics(double x_m, double y_m, double z_m, double 
   }
   z_eval_m = std::clamp(z_eval_m, -depth_m_, 0.0);
 
-  for (const Precomputed& p : terms_) {
+  for (const Term& p : terms_) {
     const double theta =
         p.omega_rad_per_s * t_s - (p.kx_rad_per_m * x_m + p.ky_rad_per_m * y_m) + p.phase_rad;
     const double c = std::cos(theta);

@@ -87,19 +87,21 @@ class WaveField {
   double g_m_per_s2() const { return g_m_per_s2_; }
   AboveMeanLevel above_mean_level() const { return above_mean_level_; }
 
- private:
-  // Per-component constants for the inner loops.
-  struct Precomputed {
+  // Per-component constants for the inner loops (also used by WaveKinematicsTracker).
+  struct Term {
     double amplitude_m, omega_rad_per_s, phase_rad, k_rad_per_m;
     double kx_rad_per_m, ky_rad_per_m;  // k cos β, k sin β
     double cos_heading, sin_heading;
     double exp_minus_2kh;  // e^{−2kh}; 0 in deep water
     double profile_scale;  // 1 / (1 − e^{−2kh}); 1 in deep water
   };
+  std::span<const Term> terms() const { return terms_; }
+
+ private:
   std::vector<WaveComponent> components_;
   std::vector<double> wave_number_rad_per_m_;
   std::vector<double> heading_rad_;
-  std::vector<Precomputed> terms_;
+  std::vector<Term> terms_;
   double mean_heading_rad_;
   double depth_m_;
   double g_m_per_s2_;

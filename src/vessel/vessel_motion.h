@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <span>
 #include <vector>
 
 #include "sea/wave_field.h"
@@ -43,11 +44,14 @@ class VesselMotion {
   double mean_x_m() const { return mean_x_m_; }
   double mean_y_m() const { return mean_y_m_; }
 
- private:
+  // Per wave component: ω_k and C_kj (also used by VesselMotionStepper).
   struct Term {
     double omega_rad_per_s;
     std::array<double, kNumDof> re, im;  // C_kj
   };
+  std::span<const Term> terms() const { return terms_; }
+
+ private:
   std::vector<Term> terms_;
   double heading_rad_, mean_x_m_, mean_y_m_;
 };

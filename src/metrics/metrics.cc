@@ -26,28 +26,32 @@ std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   return 0;
 }
 
+template <class DetailFn>
 void MetricsAccumulator::Onset(bool active, bool* was_active, double t, const char* type,
-                               const std::string& detail) {
+                               DetailFn detail) {
   if (active && !*was_active) {
     auto it = std::find_if(counts_.begin(), counts_.end(),
                            [&](const auto& c) { return c.first == type; });
     if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
-    if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, detail});
+    if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, std::string(detail())});
   }
   *was_active = active;
 }
 
 void MetricsAccumulator::Add(const StepRecord& r) {
   const auto& s = r.plugin_signals;
-  Onset(s[sig_end_stop_] != 0.0, &in_end_stop_, r.time_s, "end_stop",
-        std::string(s[sig_x_p_] > 0 ? "extended stop" : "retracted stop") + " hit at " +
-            FormatNumber(std::abs(s[sig_v_p_])) + " m/s");
-  Onset(s[sig_relief_] > 0.0, &in_relief_, r.time_s, "relief", "relief valve opened");
+  const auto text = [](const char* fixed) { return [fixed] { return fixed; }; };
+  Onset(s[sig_end_stop_] != 0.0, &in_end_stop_, r.time_s, "end_stop", [&s, this] {
+    return std::string(s[sig_x_p_] > 0 ? "extended stop" : "retracted stop") + " hit at " +
+           FormatNumber(std::abs(s[sig_v_p_])) + " m/s";
+  });
+  Onset(s[sig_relief_] > 0.0, &in_relief_, r.time_s, "relief", text("relief valve opened"));
   Onset(s[sig_anticav_] > 0.0, &in_cavitation_, r.time_s, "cavitation",
-        "chamber below makeup pressure; anti-cavitation valve opened");
-  Onset(r.line.slack, &in_slack_, r.time_s, "slack_line", "hoist line went slack");
-  Onset(r.line.snap, &in_snap_, r.time_s, "snap_load",
-        "line tension " + FormatNumber(r.line.max_tension_N) + " N above the snap threshold");
+        text("chamber below makeup pressure; anti-cavitation valve opened"));
+  Onset(r.line.slack, &in_slack_, r.time_s, "slack_line", text("hoist line went slack"));
+  Onset(r.line.snap, &in_snap_, r.time_s, "snap_load", [&r] {
+    return "line tension " + FormatNumber(r.line.max_tension_N) + " N above the snap threshold";
+  });
   CheckPressureBounds(r);
   CheckMujocoWarnings(r);
   if (r.time_s < settle_s_ - 1e-12) return;
@@ -81,14 +85,13 @@ void MetricsAccumulator::CheckPressureBounds(const StepRecord& r) {
   const auto text = [](double P, const char* name, const std::string& bound) {
     return std::string(name) + " = " + FormatNumber(P) + " Pa, " + bound;
   };
-  const bool vacuum = std::min(P_i, P_o) < 0.0;
-  Onset(vacuum, &in_vacuum_, r.time_s, "pressure_bound",
-        vacuum ? text(std::min(P_i, P_o), P_i < P_o ? "P_i" : "P_o", "below 0 Pa absolute") : "");
-  const bool burst = std::max(P_i, P_o) > burst_pressure_Pa_;
-  Onset(burst, &in_burst_, r.time_s, "pressure_bound",
-        burst ? text(std::max(P_i, P_o), P_i > P_o ? "P_i" : "P_o",
-                     "above the burst bound " + FormatNumber(burst_pressure_Pa_) + " Pa")
-              : "");
+  // The detail text is built only at an onset (no per-step strings).
+  Onset(std::min(P_i, P_o) < 0.0, &in_vacuum_, r.time_s, "pressure_bound",
+        [&] { return text(std::min(P_i, P_o), P_i < P_o ? "P_i" : "P_o", "below 0 Pa absolute"); });
+  Onset(std::max(P_i, P_o) > burst_pressure_Pa_, &in_burst_, r.time_s, "pressure_bound", [&] {
+    return text(std::max(P_i, P_o), P_i > P_o ? "P_i" : "P_o",
+                "above the burst bound " + FormatNumber(burst_pressure_Pa_) + " Pa");
+  });
 }
 
 // MuJoCo counts its warnings in mjData; the fatal ones (bad qpos/qvel/qacc) stop the run as a
@@ -106,7 +109,7 @@ void MetricsAccumulator::CheckMujocoWarnings(const StepRecord& r) {
   for (int w = 0; w < mjNWARNING; ++w) {
     // A counter that rises step after step is one event, as for the other onsets.
     Onset(r.mujoco_warnings[w] > mujoco_warnings_[w], &in_mujoco_warning_[w], r.time_s,
-          "mujoco_warning", kNames[w]);
+          "mujoco_warning", [w] { return kNames[w]; });
     mujoco_warnings_[w] = r.mujoco_warnings[w];
   }
 }

@@ -52,7 +52,10 @@ class MetricsAccumulator {
                                                 "mujoco_warning", "divergence"};
 
  private:
-  void Onset(bool active, bool* was_active, double t, const char* type, const std::string& detail);
+  // Logs an event when `active` rises; `detail()` builds its text only then, so a step with no
+  // onset formats and allocates nothing.
+  template <class DetailFn>
+  void Onset(bool active, bool* was_active, double t, const char* type, DetailFn detail);
 
   void CheckPressureBounds(const StepRecord& r);
   void CheckMujocoWarnings(const StepRecord& r);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "app/dob_ancc_plus_keys.h"
 #include "app/scenario_schema.h"
 #include "plugins/hydraulic/control/dob_ancc.h"
 #include "plugins/hydraulic/control/open_loop.h"
@@ -150,6 +151,7 @@ std::shared_ptr<const Controller> BuildController(const Scenario& s) {
     c.u_limit_V = s.Number(p + "u_limit_V");
     return Checked(s, p, [&] { return MakePid(c); });
   }
+  if (type == "dob_ancc_plus") return BuildDobAnccPlus(s);
   const std::string p = "controller.dob_ancc.";
   DobAnccConfig c;
   c.nominal = BuildNominal(s);
@@ -171,6 +173,7 @@ SensorLayerConfig BuildSensors(const Scenario& s) {
   c.mru = BuildImpairment(s, "mru");
   c.mru_rate_noise_std_m_per_s = s.Number("sensors.mru.rate_noise_std");
   c.mru_accel_noise_std_m_per_s2 = s.Number("sensors.mru.accel_noise_std");
+  c.mru_angle_noise_std_rad = s.Number("sensors.mru.angle_noise_std");
   c.stroke = BuildImpairment(s, "stroke");
   c.stroke_rate_source = s.Text("sensors.stroke.rate_source") == "differentiated"
                              ? StrokeRateSource::kDifferentiated

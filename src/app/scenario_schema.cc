@@ -1,5 +1,7 @@
 #include "app/scenario_schema.h"
 
+#include "app/dob_ancc_plus_keys.h"
+
 namespace ahcsim {
 
 namespace {
@@ -159,7 +161,7 @@ ScenarioSchema BuildScenarioSchema(const PluginSpec& cylinder_spec) {
   s.Add(Number("sea.omega_min_rad_per_s", "rad/s", 0, 0, 100, "ittc: lowest frequency; 0 = auto"));
   s.Add(Number("sea.omega_max_rad_per_s", "rad/s", 0, 0, 100, "ittc: highest frequency; 0 = auto"));
 
-  s.Add(Choice("controller.type", "passive", {"passive", "open_loop", "pid", "dob_ancc"},
+  s.Add(Choice("controller.type", "passive", {"passive", "open_loop", "pid", "dob_ancc", "dob_ancc_plus"},
                "controller"));
   s.Add(Number("controller.rate_hz", "Hz", 1000, 1, 1e5,
                "sample rate (zero-order hold); must divide the step rate", false));
@@ -191,6 +193,7 @@ ScenarioSchema BuildScenarioSchema(const PluginSpec& cylinder_spec) {
   s.Add(Number(d + "b2_initial_kg_per_m", "kg/m", 9840, 0, 1e9, "initial b2 estimate"));
   s.Add(Flag(d + "observer", true, "disturbance observer on"));
   s.Add(Flag(d + "adaptation", true, "adaptive laws on"));
+  AddDobAnccPlusKeys(s);
 
   const std::string p = "controller.pid.";
   s.Add(Number(p + "Kp_V_per_m", "V/m", 100, 0, 1e6, "proportional gain"));
@@ -202,6 +205,7 @@ ScenarioSchema BuildScenarioSchema(const PluginSpec& cylinder_spec) {
   AddSensor(s, "mru", "m");
   s.Add(Number("sensors.mru.rate_noise_std", "m/s", 0, 0, 100, "heave-rate noise σ"));
   s.Add(Number("sensors.mru.accel_noise_std", "m/s^2", 0, 0, 100, "heave-acceleration noise σ"));
+  s.Add(Number("sensors.mru.angle_noise_std", "rad", 0, 0, 1, "roll and pitch noise σ"));
   AddSensor(s, "stroke", "m");
   s.Add(Choice("sensors.stroke.rate_source", "measured", {"measured", "differentiated"},
                "stroke rate: a velocity sensor, or the backward difference of the stroke"));

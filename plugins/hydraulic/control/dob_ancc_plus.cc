@@ -1,0 +1,295 @@
+#include "plugins/hydraulic/control/dob_ancc_plus.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "plugins/hydraulic/control/cylinder_observer.h"
+#include "plugins/hydraulic/control/spool_compensator.h"
+#include "plugins/hydraulic/friction.h"
+
+namespace ahcsim {
+namespace {
+
+// Lyapunov time weight T² of docs/dob-ancc.md §4 (T = 1 s), kept for the same cross-term
+// cancellation.
+constexpr double kLyapunovTime2_s2 = 1.0;
+// Orifice drops in the flow gain are floored at this fraction of P_s − P_t (as in dob_ancc).
+constexpr double kMinOrificeDropFraction = 0.01;
+
+// State layout: stored at Reset, then the observer and predictor blocks, then the cache of the
+// last sample for Diagnostics().
+enum Slot : int {
+  kStroke0 = 0,
+  kHeave0Raw,  // first raw MRU heave (reference origin when the predictor is off)
+  kStarted,    // 0 until the first Command has run
+  kLastTime,
+  kObserver,
+  kSpool = kObserver + CylinderObserver::kStateSize,
+  kPredictor = kSpool + SpoolCompensator::kStateSize,
+};
+
+constexpr std::array<const char*, 12> kDiagnosticNames = {"x_d_m",
+                                                          "z1_m",
+                                                          "z2_m_per_s",
+                                                          "z3_Pa",
+                                                          "alpha2_Pa",
+                                                          "d_hat_N",
+                                                          "v_hat_m_per_s",
+                                                          "heave_pred_m",
+                                                          "heave_rate_pred_m_per_s",
+                                                          "omega1_rad_per_s",
+                                                          "omega2_rad_per_s",
+                                                          "x_v"};
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+void Require(bool ok, const std::string& field, const std::string& rule, double value) {
+  if (!ok)
+    throw std::invalid_argument("dob_ancc_plus: " + field + " = " + Num(value) +
+                                " is invalid: " + rule);
+}
+
+void RequirePositive(const std::string& field, double value) {
+  Require(std::isfinite(value) && value > 0.0, field, "must be finite and > 0", value);
+}
+
+void RequireNonNegative(const std::string& field, double value) {
+  Require(std::isfinite(value) && value >= 0.0, field, "must be finite and >= 0", value);
+}
+
+void Validate(const DobAnccPlusConfig& c) {
+  const NominalModel& n = c.nominal;
+  RequirePositive("nominal.mass_kg", n.mass_kg);
+  RequirePositive("nominal.A_i_m2", n.A_i_m2);
+  RequirePositive("nominal.A_o_m2", n.A_o_m2);
+  Require(n.A_o_m2 < n.A_i_m2, "nominal.A_o_m2", "must be < nominal.A_i_m2 = " + Num(n.A_i_m2),
+          n.A_o_m2);
+  RequirePositive("nominal.stroke_m", n.stroke_m);
+  RequirePositive("nominal.V_i_dead_m3", n.V_i_dead_m3);
+  RequirePositive("nominal.V_o_dead_m3", n.V_o_dead_m3);
+  RequirePositive("nominal.beta_Pa", n.beta_Pa);
+  RequireNonNegative("nominal.C_ip_m3_per_s_Pa", n.C_ip_m3_per_s_Pa);
+  RequireNonNegative("nominal.P_t_Pa", n.P_t_Pa);
+  Require(std::isfinite(n.P_s_Pa) && n.P_s_Pa > n.P_t_Pa, "nominal.P_s_Pa",
+          "must be finite and > nominal.P_t_Pa = " + Num(n.P_t_Pa), n.P_s_Pa);
+  RequirePositive("nominal.k_v", n.k_v);
+  const NominalLoads& l = c.loads;
+  RequireNonNegative("nominal.b1_N_s_per_m", l.b1_N_s_per_m);
+  RequireNonNegative("nominal.F_c_N", l.F_c_N);
+  RequireNonNegative("nominal.F_s_N", l.F_s_N);
+  RequirePositive("nominal.v_s_m_per_s", l.v_s_m_per_s);
+  RequirePositive("nominal.v_eps_m_per_s", l.v_eps_m_per_s);
+  RequireNonNegative("nominal.b2_kg_per_m", l.b2_kg_per_m);
+  RequirePositive("nominal.spool_natural_frequency_Hz", l.spool_natural_frequency_Hz);
+  RequirePositive("nominal.spool_damping_ratio", l.spool_damping_ratio);
+  RequirePositive("k11", c.k11);
+  RequirePositive("k21", c.k21);
+  RequirePositive("k13", c.k13);
+  RequirePositive("observer_bandwidth_rad_per_s", c.observer_bandwidth_rad_per_s);
+  Require(c.spool_pole >= 0.0 && c.spool_pole < 1.0, "spool_pole", "must lie in [0, 1)",
+          c.spool_pole);
+  Require(std::isfinite(c.actuation_lead_s) && c.actuation_lead_s <= 1.0, "actuation_lead_s",
+          "must be finite and <= 1 s (< 0: automatic)", c.actuation_lead_s);
+  Require(std::isfinite(c.spool_limit) && c.spool_limit > 0.0 && c.spool_limit <= 1.0,
+          "spool_limit", "must lie in (0, 1]", c.spool_limit);
+}
+
+double FlooredRoot(double drop_Pa, double min_drop_Pa) {
+  return std::sqrt(std::max(drop_Pa, min_drop_Pa));
+}
+
+class DobAnccPlus final : public Controller {
+ public:
+  explicit DobAnccPlus(const DobAnccPlusConfig& c)
+      : c_(c),
+        observer_(c.nominal.mass_kg, c.observer_bandwidth_rad_per_s),
+        predictor_(c.predictor),
+        spool_(SpoolConfig(c)),
+        friction_{c.loads.b1_N_s_per_m, c.loads.F_c_N, c.loads.F_s_N, c.loads.v_s_m_per_s,
+                  c.loads.v_eps_m_per_s} {}
+
+  std::string name() const override { return "dob_ancc_plus"; }
+  int state_size() const override {
+    return cache_slot_ + static_cast<int>(kDiagnosticNames.size());
+  }
+
+  void Reset(const Measurements& first, std::span<double> s) const override {
+    std::fill(s.begin(), s.end(), 0.0);
+    s[kStroke0] = first.stroke_m;
+    s[kHeave0Raw] = first.heave_m;
+    s[kLastTime] = first.time_s;
+    observer_.Reset(first.stroke_m, first.stroke_rate_m_per_s, ObserverState(s));
+    spool_.Reset(0.0, SpoolState(s));
+    predictor_.Reset(first.heave_m, first.heave_rate_m_per_s, first.heave_accel_m_per_s2,
+                     PredictorState(s));
+  }
+
+  double Command(const Measurements& y, std::span<double> s, double dt_s) const override {
+    const NominalModel& n = c_.nominal;
+    const double m = n.mass_kg, A_i = n.A_i_m2, A_o = n.A_o_m2;
+    const double area_ratio = A_o / A_i;
+    const double k11 = c_.k11, k21 = c_.k21, k13 = c_.k13;
+    const double t = y.time_s;
+
+    // §3: heave now and τ_a ahead, relative to the heave at t = 0.
+    const double lead_s = c_.predictor_enabled ? ActuationLead(dt_s) : 0.0;
+    HeaveKinematics now, ahead;
+    if (c_.predictor_enabled) {
+      if (s[kStarted] > 0.5)
+        predictor_.Update(t, y.heave_m, y.heave_rate_m_per_s, y.heave_accel_m_per_s2,
+                          PredictorState(s));
+      now = predictor_.Predict(PredictorState(s), t);
+      ahead = predictor_.Predict(PredictorState(s), t + lead_s);
+    } else {
+      now = {y.heave_m - s[kHeave0Raw], y.heave_rate_m_per_s, y.heave_accel_m_per_s2, 0.0};
+      ahead = now;
+    }
+
+    // §4: stroke, rate and lumped force from the observer.
+    const CylinderEstimate est =
+        s[kStarted] > 0.5 ? observer_.Update(y.stroke_m, t - s[kLastTime], ObserverState(s))
+                          : observer_.Estimate(ObserverState(s));
+    s[kStarted] = 1.0;
+    s[kLastTime] = t;
+    const double x3_bar = y.P_i_Pa - area_ratio * y.P_o_Pa;
+    const double F_hyd_N = A_i * x3_bar;
+    const double a_now =
+        (F_hyd_N + KnownLoad_N(est.v_m_per_s, now.v_m_per_s) + est.d_N) / m + now.a_m_per_s2;
+
+    // §5: predicted state τ_a ahead (the spool's equivalent delay plus the hold).
+    const double x1 = est.x_m + lead_s * est.v_m_per_s + 0.5 * lead_s * lead_s * a_now;
+    const double x2 = est.v_m_per_s + lead_s * a_now;
+    const double x_d = s[kStroke0] + ahead.x_m;
+    const double xd_dot = ahead.v_m_per_s, xd_ddot = ahead.a_m_per_s2;
+    const double xh_ddot = ahead.a_m_per_s2;
+    const double v_l = ahead.v_m_per_s - x2;
+    const double known_load_N = KnownLoad_N(x2, ahead.v_m_per_s);
+    const double a_hat = (F_hyd_N + known_load_N + est.d_N) / m + xh_ddot;
+
+    // Steps 1 and 2 (docs/dob-ancc.md eqs. 19', 21' with the nominal loads, eq. D3).
+    const double z1 = x1 - x_d;
+    const double e2 = x2 - xd_dot;
+    const double alpha1 = xd_dot - k11 * z1;
+    const double alpha1_dot = xd_ddot - k11 * e2;
+    const double z2 = x2 - alpha1;
+    const double alpha2 = (-known_load_N - est.d_N - m * xh_ddot +
+                           m * (alpha1_dot - z1 / kLyapunovTime2_s2 - k21 * z2)) /
+                          A_i;
+    const double z3 = x3_bar - alpha2;
+
+    // Computable part of α̇2 (eq. D4): the jerk terms of the reference and of the inertial
+    // feedforward cancel; the Stribeck slope and d/dt d̂ are left to the observer.
+    const double alpha2_dot =
+        ((c_.loads.b1_N_s_per_m + 2.0 * c_.loads.b2_kg_per_m * std::abs(v_l)) * a_hat -
+         2.0 * c_.loads.b2_kg_per_m * std::abs(v_l) * xh_ddot -
+         m * (k11 + k21) * (a_hat - xd_ddot) - m * (1.0 / kLyapunovTime2_s2 + k11 * k21) * e2) /
+        A_i;
+
+    // Step 3 (docs/dob-ancc.md eq. 25').
+    const double half = 0.5 * n.stroke_m;
+    const double x1_in = std::clamp(x1, -half, half);
+    const double h1 = n.beta_Pa / (n.V_i_dead_m3 + A_i * (half + x1_in));
+    const double h2 = n.beta_Pa / (n.V_o_dead_m3 + A_o * (half - x1_in));
+    const double g3 = h1 * A_i + area_ratio * h2 * A_o;
+    const double leak = (h1 + area_ratio * h2) * n.C_ip_m3_per_s_Pa * (y.P_i_Pa - y.P_o_Pa);
+    const double demand =
+        g3 * x2 + leak + alpha2_dot - m / (A_i * kLyapunovTime2_s2) * z2 - k13 * z3;
+    const double min_drop = kMinOrificeDropFraction * (n.P_s_Pa - n.P_t_Pa);
+    const double g4 = demand >= 0.0
+                          ? n.k_v * (h1 * FlooredRoot(n.P_s_Pa - y.P_i_Pa, min_drop) +
+                                     area_ratio * h2 * FlooredRoot(y.P_o_Pa - n.P_t_Pa, min_drop))
+                          : n.k_v * (h1 * FlooredRoot(y.P_i_Pa - n.P_t_Pa, min_drop) +
+                                     area_ratio * h2 * FlooredRoot(n.P_s_Pa - y.P_o_Pa, min_drop));
+    const double alpha3 = std::clamp(demand / g4, -c_.spool_limit, c_.spool_limit);
+    const double x_v = c_.loads.spool_dynamics && c_.spool_compensation
+                           ? spool_.Command(alpha3, dt_s, SpoolState(s))
+                           : alpha3;
+
+    // Known force over the coming period, for the observer (eq. O1).
+    observer_.SetKnownForce(
+        F_hyd_N + KnownLoad_N(est.v_m_per_s, now.v_m_per_s) + m * now.a_m_per_s2, ObserverState(s));
+
+    double* cache = &s[cache_slot_];
+    const double values[kDiagnosticNames.size()] = {x_d,
+                                                    z1,
+                                                    z2,
+                                                    z3,
+                                                    alpha2,
+                                                    est.d_N,
+                                                    est.v_m_per_s,
+                                                    now.x_m,
+                                                    now.v_m_per_s,
+                                                    PredictorOmega(s, 0),
+                                                    PredictorOmega(s, 1),
+                                                    x_v};
+    std::copy(std::begin(values), std::end(values), cache);
+    return x_v;
+  }
+
+  std::span<const char* const> DiagnosticNames() const override { return kDiagnosticNames; }
+
+  void Diagnostics(std::span<const double> s, std::span<double> out) const override {
+    const std::size_t count = std::min(out.size(), kDiagnosticNames.size());
+    for (std::size_t i = 0; i < count; ++i) out[i] = s[cache_slot_ + static_cast<int>(i)];
+  }
+
+ private:
+  // Known loads along +x_p at stroke rate v with heave rate ẋ_h (eq. D2): −b1 v − F_f(v) +
+  // b2 v_l|v_l|, v_l = ẋ_h − v.
+  double KnownLoad_N(double v, double heave_rate) const {
+    const double v_l = heave_rate - v;
+    return -hydraulic::FrictionForce_N(v, friction_) + c_.loads.b2_kg_per_m * v_l * std::abs(v_l);
+  }
+  double ActuationLead(double dt_s) const {
+    if (c_.actuation_lead_s >= 0.0) return c_.actuation_lead_s;
+    if (!c_.loads.spool_dynamics) return 0.5 * dt_s;  // eq. D6
+    if (c_.spool_compensation) return spool_.Lag_s(dt_s);
+    const double w = 2.0 * M_PI * c_.loads.spool_natural_frequency_Hz;
+    return 2.0 * c_.loads.spool_damping_ratio / w + 0.5 * dt_s;
+  }
+  static SpoolCompensatorConfig SpoolConfig(const DobAnccPlusConfig& c) {
+    SpoolCompensatorConfig sc;
+    sc.spool_natural_frequency_rad_per_s = 2.0 * M_PI * c.loads.spool_natural_frequency_Hz;
+    sc.spool_damping_ratio = c.loads.spool_damping_ratio;
+    sc.pole = c.spool_pole;
+    sc.limit = c.spool_limit;
+    return sc;
+  }
+  std::span<double> SpoolState(std::span<double> s) const {
+    return s.subspan(kSpool, SpoolCompensator::kStateSize);
+  }
+  std::span<double> ObserverState(std::span<double> s) const {
+    return s.subspan(kObserver, CylinderObserver::kStateSize);
+  }
+  std::span<double> PredictorState(std::span<double> s) const {
+    return s.subspan(kPredictor, static_cast<std::size_t>(predictor_.state_size()));
+  }
+  double PredictorOmega(std::span<double> s, int i) const {
+    if (!c_.predictor_enabled || i >= c_.predictor.modes) return 0.0;
+    return predictor_.Omega(PredictorState(s), i);
+  }
+
+  DobAnccPlusConfig c_;
+  CylinderObserver observer_;
+  HeavePredictor predictor_;
+  SpoolCompensator spool_;
+  hydraulic::FrictionParams friction_;
+  int cache_slot_ = kPredictor + predictor_.state_size();
+};
+
+}  // namespace
+
+std::unique_ptr<Controller> MakeDobAnccPlus(const DobAnccPlusConfig& config) {
+  Validate(config);
+  return std::make_unique<DobAnccPlus>(config);
+}
+
+}  // namespace ahcsim

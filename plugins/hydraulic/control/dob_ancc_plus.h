@@ -1,0 +1,66 @@
+// dob_ancc_plus: the study's cascade (backstepping) controller made to hold under real sensors,
+// a real valve and a wrong model (issue 9; derivation in docs/dob-ancc-plus.md). The paper-
+// faithful dob_ancc is left untouched for comparison. Four additions:
+//  1. heave prediction (HeavePredictor, §3): a Kalman filter on the dominant wave modes, with
+//     their frequencies identified online, cancels the MRU latency τ_m and filters its noise;
+//  2. actuation-lag compensation (§5): the spool (second order, ω_v, ζ_v) acts as a delay
+//     τ_v = 2ζ_v/ω_v on the slow loops, plus half a controller period for the hold; the control
+//     law is evaluated on the state and reference predicted τ_a = τ_v + T/2 ahead (predictor
+//     feedback), so the spool lag drops out of the feedforward;
+//  3. an extended-state observer (CylinderObserver, §4) on the quantised stroke estimates the
+//     stroke rate and the lumped unmodelled force, replacing the study's observer whose input
+//     (a differentiated stroke) is too noisy;
+//  4. the nominal friction and drag as feedforward (§2), so the observer carries only their
+//     errors.
+// In the full crane the TipReferenced wrapper supplies the crane-tip heave from the MRU heave,
+// roll and pitch; the predictor then runs on that tip heave. Reads only Measurements.
+#pragma once
+
+#include <memory>
+
+#include "control/controller.h"
+#include "plugins/hydraulic/control/heave_predictor.h"
+#include "plugins/hydraulic/control/nominal_model.h"
+
+namespace ahcsim {
+
+// What dob_ancc_plus assumes it knows beyond NominalModel (controller.nominal.* in a scenario):
+// nominal friction and drag, and the spool's datasheet dynamics.
+struct NominalLoads {
+  double b1_N_s_per_m = 5000.0;  // viscous friction
+  double F_c_N = 2000.0;         // Coulomb friction
+  double F_s_N = 3000.0;         // static friction
+  double v_s_m_per_s = 0.05;     // Stribeck velocity
+  // The controller's tanh width: wider than the plant's 1 mm/s, so an estimated velocity that
+  // hovers near zero does not toggle the feedforward by ±2 F_c.
+  double v_eps_m_per_s = 0.01;
+  double b2_kg_per_m = 9840.0;  // ½ ρ_w A_l C_d of the submerged payload (study eq. 3)
+  bool spool_dynamics = true;   // false: the valve follows its command at once (ideal valve)
+  double spool_natural_frequency_Hz = 15.0;
+  double spool_damping_ratio = 0.7;
+};
+
+struct DobAnccPlusConfig {
+  NominalModel nominal;
+  NominalLoads loads;
+  // Backstepping gains (1/s), as in the study's Table 2 unless measured otherwise.
+  double k11 = 2.0;
+  double k21 = 8.0;
+  double k13 = 20.0;  // Table 2 has 4; 20 measured (docs/dob-ancc-plus.md §7)
+  double observer_bandwidth_rad_per_s = 15.0;  // ω_o, the study's observer gain k12
+  bool predictor_enabled = true;  // false: raw MRU signals, no delay or lag compensation
+  HeavePredictorConfig predictor;
+  // Spool step (SpoolCompensator, §6; only with loads.spool_dynamics): pole p of the sampled
+  // reference model.
+  bool spool_compensation = true;
+  double spool_pole = 0.3;
+  // Prediction lead over the actuation lag; < 0: automatic, τ_a = τ_M (eq. S4) with the spool
+  // step, 2ζ_v/ω_v + T/2 without, T/2 for an ideal valve.
+  double actuation_lead_s = -1.0;
+  double spool_limit = 1.0;
+};
+
+// Throws std::invalid_argument naming the field (e.g. "nominal.mass_kg", "predictor.modes").
+std::unique_ptr<Controller> MakeDobAnccPlus(const DobAnccPlusConfig& config);
+
+}  // namespace ahcsim

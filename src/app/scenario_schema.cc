@@ -161,8 +161,8 @@ ScenarioSchema BuildScenarioSchema(const PluginSpec& cylinder_spec) {
   s.Add(Number("sea.omega_min_rad_per_s", "rad/s", 0, 0, 100, "ittc: lowest frequency; 0 = auto"));
   s.Add(Number("sea.omega_max_rad_per_s", "rad/s", 0, 0, 100, "ittc: highest frequency; 0 = auto"));
 
-  s.Add(Choice("controller.type", "passive", {"passive", "open_loop", "pid", "dob_ancc", "dob_ancc_plus"},
-               "controller"));
+  s.Add(Choice("controller.type", "passive",
+               {"passive", "open_loop", "pid", "dob_ancc", "dob_ancc_plus"}, "controller"));
   s.Add(Number("controller.rate_hz", "Hz", 1000, 1, 1e5,
                "sample rate (zero-order hold); must divide the step rate", false));
   s.Add(Choice("controller.open_loop.mode", "constant", {"constant", "sine", "table"},

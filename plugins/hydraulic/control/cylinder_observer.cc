@@ -9,8 +9,9 @@ namespace {
 
 enum Slot : int { kX = 0, kV, kDelta, kKnownAccel };
 
-// Gains of the current estimator for Φ = [[1, T, T²/2], [0, 1, T], [0, 0, 1]], H = [1, 0, 0]
-// with all three poles of (I − L H) Φ at p (Ackermann: L = α(Φ) O⁻¹ e3, O = [HΦ; HΦ²; HΦ³]).
+}  // namespace
+
+// Ackermann for the pair (Φ, HΦ): L = α(Φ) O⁻¹ e3 with O = [HΦ; HΦ²; HΦ³] and α(z) = (z − p)³.
 // Φ = I + N with N nilpotent, so HΦ^k = [1, kT, k²T²/2] and α(Φ) = (1−p)³ I + 3(1−p)² N +
 // 3(1−p) N².
 void CurrentEstimatorGains(double T, double p, double L[3]) {
@@ -25,8 +26,6 @@ void CurrentEstimatorGains(double T, double p, double L[3]) {
   L[1] = a3 * w1 + a2 * T * w2;
   L[2] = a3 * w2;
 }
-
-}  // namespace
 
 CylinderObserver::CylinderObserver(double mass_kg, double bandwidth_rad_per_s)
     : mass_kg_(mass_kg), bandwidth_rad_per_s_(bandwidth_rad_per_s) {

@@ -16,6 +16,11 @@ struct CylinderEstimate {
   double x_m, v_m_per_s, d_N;
 };
 
+// Gains L of the current estimator for the sample period T with all three poles of
+// (I − L H) Φ at p (eq. O2), Φ = [[1, T, T²/2], [0, 1, T], [0, 0, 1]], H = [1, 0, 0], state
+// (x, v, d/m).
+void CurrentEstimatorGains(double T_s, double pole, double L[3]);
+
 class CylinderObserver {
  public:
   static constexpr int kStateSize = 4;  // x̂, v̂, d̂/m, held known acceleration

@@ -91,7 +91,7 @@ void AddDobAnccPlusKeys(ScenarioSchema& s) {
                "MRU acceleration noise σ"));
   s.Add(Number(kPredictor + "accel_model_std_m_per_s2", "m/s^2", 0.02, 0, 10,
                "acceleration mismatch of the few-mode model"));
-  s.Add(Positive(kPredictor + "mode_psd_m2_per_s3", "m^2/s^3", 1e-3, 1e3,
+  s.Add(Positive(kPredictor + "mode_psd_m2_per_s3", "m^2/s^3", 1e-2, 1e3,
                  "white acceleration driving each mode"));
   s.Add(Number(kPredictor + "bias_psd_m2_per_s", "m^2/s", 1e-6, 0, 1e3,
                "random walk of the mean heave"));

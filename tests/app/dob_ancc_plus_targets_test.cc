@@ -1,6 +1,6 @@
 // Issue 9 targets, end to end through the CLI on the shipped realistic scenarios: dob_ancc_plus
 // holds ±35 mm with real sensors, a real valve and a wrong model. Values are asserted as
-// measured; the targets are the issue's (docs/dob-ancc-plus.md §9 has the numbers).
+// measured; the targets are the issue's (docs/dob-ancc-plus.md §8 has the numbers).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -56,7 +56,7 @@ TEST(DobAnccPlusTargets, RealisticSineHolds35mmAndBeatsPredictionOffAndDobAncc) 
   EXPECT_LE(Get(on, "max_tracking_error_m"), 0.035);
   EXPECT_GE(Get(on, "compensation_efficiency"), 0.985);
   // Off: the 20 ms latency and the valve lag come back (measured 43 mm max, 30 mm RMS against
-  // 3.6 and 1.1 mm). "Measurably": at least 3x on both.
+  // 3.5 and 1.2 mm). "Measurably": at least 3x on both.
   EXPECT_GT(Get(off, "max_tracking_error_m"), 3.0 * Get(on, "max_tracking_error_m"));
   EXPECT_GT(Get(off, "rms_tracking_error_m"), 3.0 * Get(on, "rms_tracking_error_m"));
   EXPECT_LT(Get(off, "compensation_efficiency"), Get(on, "compensation_efficiency"));
@@ -75,7 +75,7 @@ TEST(DobAnccPlusTargets, RealisticSeaState4KeepsRmsEfficiencyAndBeatsPredictionO
   Print("realistic_sea_state4 prediction off", off);
   Print("realistic_sea_state4 dob_ancc", dob);
   EXPECT_GE(Get(on, "compensation_efficiency_rms"), 0.97);
-  // Measured 9.5 mm RMS off against 2.0 mm on.
+  // Measured 9.5 mm RMS off against 1.4 mm on.
   EXPECT_GT(Get(off, "rms_tracking_error_m"), 2.0 * Get(on, "rms_tracking_error_m"));
   EXPECT_LT(Get(off, "compensation_efficiency_rms"), Get(on, "compensation_efficiency_rms"));
   // dob_ancc: measured 14.5 mm RMS, efficiency (σ) 0.965.
@@ -86,7 +86,7 @@ TEST(DobAnccPlusTargets, RealisticSeaState4KeepsRmsEfficiencyAndBeatsPredictionO
 TEST(DobAnccPlusTargets, TruePlantParametersChangeTheResultWithTheControllerFixed) {
   // No cheating: the controller's configuration is the same in every run; only plant.* (the
   // truth) changes. Friction 4x the nominal instead of 2x: the observer must carry twice the
-  // error (measured 10.2 mm against 3.6 mm max). A 60 t payload instead of 50 t changes the
+  // error (measured 11.6 mm against 3.5 mm max). A 60 t payload instead of 50 t changes the
   // record too (the controller still assumes 55 t).
   const nlohmann::json base = RunScenario("realistic_sine");
   const nlohmann::json friction =

@@ -36,7 +36,7 @@ struct HeavePredictorConfig {
   double accel_model_std_m_per_s2 = 0.02;
   // Power spectral densities of the white accelerations w_i driving each mode and of the
   // random walk of the mean b.
-  double mode_process_psd_m2_per_s3 = 1e-3;
+  double mode_process_psd_m2_per_s3 = 1e-2;
   double bias_process_psd_m2_per_s = 1e-6;
   // Frequency identification: decimation period T, RLS forgetting factor per decimated sample,
   // and the number of decimated samples before the identified ω replace the initial ones.

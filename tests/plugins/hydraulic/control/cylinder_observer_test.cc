@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -56,8 +57,10 @@ TEST(CylinderObserver, ConvergesToAnUnknownConstantForceFromTheQuantisedStroke) 
       max_d_err = std::max(max_d_err, std::abs(e.d_N - d));
     }
   }
-  // Quantisation noise only (uniform, σ = q/√12 = 29 µm): measured ≤ 0.9 mm/s and ≤ 0.5 kN
-  // (1 % of the line load), bounds with 2× margin.
+  // Quantisation noise only (uniform, σ = q/√12 = 29 µm): measured 0.53 mm/s and 135 N. The
+  // bounds (2 mm/s, 1 kN = 2 % of the weight) are what the controller needs, not the measured
+  // values: a lost pole placement shows as errors of the size of the signals.
+  std::printf("max |v error| %.5f m/s, max |d error| %.1f N\n", max_v_err, max_d_err);
   EXPECT_LT(max_v_err, 2e-3);
   EXPECT_LT(max_d_err, 1000.0);
 }

@@ -49,8 +49,8 @@ struct Errors {
 // Runs the predictor on `truth` as the MRU sees it; errors after settle_s. The first sample's
 // heave noise is `first_heave_error_m` (to show the smoother removing it).
 Errors RunPredictor(const HeaveSignal& truth, const HeavePredictorConfig& c,
-                    double first_heave_error_m = 0.0, double duration_s = 120.0,
-                    double settle_s = 20.0) {
+                    double first_heave_error_m = 0.0, double lead_s = kLead_s,
+                    double duration_s = 120.0, double settle_s = 20.0) {
   const HeavePredictor p(c);
   std::vector<double> s(static_cast<std::size_t>(p.state_size()));
   Normal noise{7};
@@ -71,8 +71,8 @@ Errors RunPredictor(const HeaveSignal& truth, const HeavePredictorConfig& c,
     measure(t, z);
     p.Update(t, z[0], z[1], z[2], s);
     if (t < settle_s) continue;
-    const HeaveKinematics hat = p.Predict(s, t + kLead_s);
-    const HeaveSample tr = truth.At(t + kLead_s);
+    const HeaveKinematics hat = p.Predict(s, t + lead_s);
+    const HeaveSample tr = truth.At(t + lead_s);
     const double ex = hat.x_m - (tr.x_m - first.x_m);
     e.rms_x += ex * ex;
     e.max_x = std::max(e.max_x, std::abs(ex));
@@ -98,7 +98,7 @@ Errors RunPredictor(const HeaveSignal& truth, const HeavePredictorConfig& c,
 TEST(HeavePredictor, CancelsTheLatencyOnTheStudysSineAndIdentifiesItsFrequency) {
   const RegularHeave sine(3.0, 10.0, 0.0);
   const Errors e = RunPredictor(sine, HeavePredictorConfig{});
-  // Uncompensated, 37.5 ms at up to 1.88 m/s: A ω τ/√2 = 50 mm RMS. Measured 0.64 mm; the bound
+  // Uncompensated, 37.5 ms at up to 1.88 m/s: A ω τ/√2 = 50 mm RMS. Measured 0.49 mm; the bound
   // (1.5 mm) leaves room for a different noise draw, not for a lost delay compensation.
   EXPECT_GT(e.raw_rms_x, 0.045);
   EXPECT_LT(e.rms_x, 0.0015);
@@ -112,7 +112,7 @@ TEST(HeavePredictor, CancelsTheLatencyOnTheStudysSineAndIdentifiesItsFrequency) 
 TEST(HeavePredictor, CancelsTheLatencyInSeaState4) {
   const IrregularHeave sea(DiscretiseIttc(2.5, 8.8, 1, {}));
   const Errors e = RunPredictor(sea, HeavePredictorConfig{});
-  // Measured: 0.67 mm RMS, 2.3 mm max against 14.5 mm RMS raw.
+  // Measured: 0.49 mm RMS, 1.8 mm max against 14.5 mm RMS raw.
   EXPECT_GT(e.raw_rms_x, 0.010);
   EXPECT_LT(e.rms_x, 0.0015);
   EXPECT_LT(e.max_x, 0.005);
@@ -123,7 +123,7 @@ TEST(HeavePredictor, CancelsTheLatencyInSeaState4) {
 
 TEST(HeavePredictor, OneModeIsNotEnoughForABroadbandSea) {
   // The reason for the default of two modes: one mode fits the sine (as well as two) but not
-  // sea state 4 (measured 4.1 mm RMS against 0.67 mm).
+  // sea state 4 (measured 4.2 mm RMS against 0.49 mm).
   const IrregularHeave sea(DiscretiseIttc(2.5, 8.8, 1, {}));
   HeavePredictorConfig one;
   one.modes = 1;
@@ -135,7 +135,7 @@ TEST(HeavePredictor, OneModeIsNotEnoughForABroadbandSea) {
 TEST(HeavePredictor, SmootherRemovesTheErrorOfTheFirstSample) {
   // The reference origin heave(0) is not the first (noisy) sample: the fixed-point smoother
   // re-estimates it from everything that follows. A 20 mm error on the first sample ends below
-  // 2 mm (measured 0.5 mm).
+  // 2 mm (measured 0.26 mm).
   const RegularHeave sine(3.0, 10.0, 0.0);
   const Errors e = RunPredictor(sine, HeavePredictorConfig{}, 0.020);
   EXPECT_LT(std::abs(e.h0_error), 0.002);
@@ -149,6 +149,19 @@ TEST(HeavePredictor, WithoutIdentificationKeepsTheInitialFrequencies) {
   const Errors e = RunPredictor(sine, c);
   EXPECT_EQ(e.omega0, c.initial_omega_rad_per_s[0]);
   EXPECT_EQ(e.omega1, c.initial_omega_rad_per_s[1]);
+}
+
+TEST(HeavePredictor, IdentificationMattersForLongHorizons) {
+  // At AHC's ~30 ms horizon a wrong frequency costs nothing measurable (the filter's process
+  // noise absorbs it); 2 s ahead it does: measured 56 mm RMS with the initial 0.6/1.2 rad/s
+  // against 26 mm with the identified 0.628 rad/s.
+  const RegularHeave sine(3.0, 10.0, 0.0);
+  HeavePredictorConfig fixed;
+  fixed.identify = false;
+  const Errors with = RunPredictor(sine, HeavePredictorConfig{}, 0.0, 2.0);
+  const Errors without = RunPredictor(sine, fixed, 0.0, 2.0);
+  EXPECT_LT(with.rms_x, 0.035);
+  EXPECT_GT(without.rms_x, 1.5 * with.rms_x);
 }
 
 TEST(HeavePredictor, CopiedStateContinuesIdentically) {

@@ -72,8 +72,9 @@ void AddDobAnccPlusKeys(ScenarioSchema& s) {
   s.Add(Positive(kPlus + "k13", "1/s", 20, 1e6, "load-pressure error gain"));
   s.Add(Positive(kPlus + "observer_bandwidth_rad_per_s", "rad/s", 15, 1e4,
                  "extended-state observer bandwidth"));
-  s.Add(Flag(kPlus + "prediction", true,
-             "heave prediction and lag compensation on; false: raw MRU signals"));
+  s.Add(
+      Flag(kPlus + "prediction", true,
+           "heave prediction over the MRU latency and the actuation lag; false: raw MRU signals"));
   s.Add(Flag(kPlus + "spool_compensation", true, "spool step (command-filtered backstepping)"));
   s.Add(Number(kPlus + "spool_pole", "1", 0.3, 0, 0.99, "spool step: reference-model pole p"));
   s.Add(Number(kPlus + "actuation_lead_s", "s", -1, -1, 1,

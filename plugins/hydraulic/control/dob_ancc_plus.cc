@@ -20,8 +20,8 @@ constexpr double kLyapunovTime2_s2 = 1.0;
 // Orifice drops in the flow gain are floored at this fraction of P_s − P_t (as in dob_ancc).
 constexpr double kMinOrificeDropFraction = 0.01;
 
-// State layout: stored at Reset, then the observer and predictor blocks, then the cache of the
-// last sample for Diagnostics().
+// State layout: stored at Reset, then the observer, spool-step and predictor blocks, then the
+// cache of the last sample for Diagnostics().
 enum Slot : int {
   kStroke0 = 0,
   kHeave0Raw,  // first raw MRU heave (reference origin when the predictor is off)
@@ -139,7 +139,8 @@ class DobAnccPlus final : public Controller {
     const double k11 = c_.k11, k21 = c_.k21, k13 = c_.k13;
     const double t = y.time_s;
 
-    // §3: heave now and τ_a ahead, relative to the heave at t = 0.
+    // docs/dob-ancc-plus.md §3: heave now and τ_a ahead (eq. P5), relative to the smoothed heave
+    // at t = 0 (eq. P4).
     const double lead_s = c_.predictor_enabled ? ActuationLead(dt_s) : 0.0;
     HeaveKinematics now, ahead;
     if (c_.predictor_enabled) {
@@ -153,7 +154,7 @@ class DobAnccPlus final : public Controller {
       ahead = now;
     }
 
-    // §4: stroke, rate and lumped force from the observer.
+    // §4: stroke, rate and lumped force from the observer (eqs. O1–O2).
     const CylinderEstimate est =
         s[kStarted] > 0.5 ? observer_.Update(y.stroke_m, t - s[kLastTime], ObserverState(s))
                           : observer_.Estimate(ObserverState(s));
@@ -164,7 +165,7 @@ class DobAnccPlus final : public Controller {
     const double a_now =
         (F_hyd_N + KnownLoad_N(est.v_m_per_s, now.v_m_per_s) + est.d_N) / m + now.a_m_per_s2;
 
-    // §5: predicted state τ_a ahead (the spool's equivalent delay plus the hold).
+    // §5: the state τ_a ahead (eq. D7): the spool's equivalent delay plus the hold (eq. D6).
     const double x1 = est.x_m + lead_s * est.v_m_per_s + 0.5 * lead_s * lead_s * a_now;
     const double x2 = est.v_m_per_s + lead_s * a_now;
     const double x_d = s[kStroke0] + ahead.x_m;
@@ -174,7 +175,7 @@ class DobAnccPlus final : public Controller {
     const double known_load_N = KnownLoad_N(x2, ahead.v_m_per_s);
     const double a_hat = (F_hyd_N + known_load_N + est.d_N) / m + xh_ddot;
 
-    // Steps 1 and 2 (docs/dob-ancc.md eqs. 19', 21' with the nominal loads, eq. D3).
+    // Steps 1 and 2 (eq. D3; docs/dob-ancc.md eqs. 19', 21' with the nominal loads).
     const double z1 = x1 - x_d;
     const double e2 = x2 - xd_dot;
     const double alpha1 = xd_dot - k11 * z1;
@@ -193,7 +194,7 @@ class DobAnccPlus final : public Controller {
          m * (k11 + k21) * (a_hat - xd_ddot) - m * (1.0 / kLyapunovTime2_s2 + k11 * k21) * e2) /
         A_i;
 
-    // Step 3 (docs/dob-ancc.md eq. 25').
+    // Step 3 (eq. D8; docs/dob-ancc.md eq. 25'), then the spool step (eq. S3).
     const double half = 0.5 * n.stroke_m;
     const double x1_in = std::clamp(x1, -half, half);
     const double h1 = n.beta_Pa / (n.V_i_dead_m3 + A_i * (half + x1_in));
@@ -250,7 +251,7 @@ class DobAnccPlus final : public Controller {
   }
   double ActuationLead(double dt_s) const {
     if (c_.actuation_lead_s >= 0.0) return c_.actuation_lead_s;
-    if (!c_.loads.spool_dynamics) return 0.5 * dt_s;  // eq. D6
+    if (!c_.loads.spool_dynamics) return 0.5 * dt_s;  // eq. D6: the hold only
     if (c_.spool_compensation) return spool_.Lag_s(dt_s);
     const double w = 2.0 * M_PI * c_.loads.spool_natural_frequency_Hz;
     return 2.0 * c_.loads.spool_damping_ratio / w + 0.5 * dt_s;

@@ -48,7 +48,9 @@ struct DobAnccPlusConfig {
   double k21 = 8.0;
   double k13 = 20.0;  // Table 2 has 4; 20 measured (docs/dob-ancc-plus.md §7)
   double observer_bandwidth_rad_per_s = 15.0;  // ω_o, the study's observer gain k12
-  bool predictor_enabled = true;  // false: raw MRU signals, no delay or lag compensation
+  // false: raw MRU signals, no prediction over the latency or the actuation lag (the observer
+  // and the spool step stay on).
+  bool predictor_enabled = true;
   HeavePredictorConfig predictor;
   // Spool step (SpoolCompensator, §6; only with loads.spool_dynamics): pole p of the sampled
   // reference model.

@@ -119,7 +119,8 @@ TEST(SweepFile, RefusesBadInputNamingFileKeyAndRange) {
        "sweeps/s.toml: grid.sea.Hs_m: 40 is out of range [0, 30]"},
       {base + "[grid]\ncontroller.type = [\"pid\", \"dob_anc\"]\n",
        "sweeps/s.toml: grid.controller.type: \"dob_anc\" is not a valid choice, did you mean "
-       "\"dob_ancc\"? (valid: passive, open_loop, pid, dob_ancc)"},
+       "\"dob_ancc\"? (valid: passive, open_loop, pid, dob_ancc, "
+       "dob_ancc_plus)"},
       {base + "[grid]\nsea.Hs_m = 2\n",
        "sweeps/s.toml: grid.sea.Hs_m: expected a non-empty array of values (e.g. [1.0, 2.0])"},
       {base + "[grid]\nsea.Hs_m = []\n",

@@ -7,6 +7,8 @@
 // crane_jonswap, 8 cases of 10 s), jobs. Each case has its own seed.
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <string>
 #include <vector>
@@ -18,6 +20,12 @@
 namespace {
 
 using namespace ahcsim;
+
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 std::vector<Scenario> Batch(int workload) {
   const std::string dir = std::string(AHCSIM_SOURCE_DIR) + "/scenarios/";
@@ -42,11 +50,13 @@ void BM_SweepThroughput(benchmark::State& state) {
     return !r || r->status != "ok";
   };
   RunCasesInParallel({0}, run_case, options);  // warm-up: page in the model and libraries
-  double wall_s = 0;
+  double wall_s = 0, cpu_s = 0;
   std::size_t cases = 0, failed = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = ProcessCpuSeconds();
     failed += RunCasesInParallel(todo, run_case, options).failed;
+    cpu_s += ProcessCpuSeconds() - c0;
     wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cases += todo.size();
   }
@@ -54,6 +64,10 @@ void BM_SweepThroughput(benchmark::State& state) {
   // Counted here, not with kIsRate: that divides by the main thread's CPU time, and the work
   // runs on the pool's threads.
   state.counters["cases_per_s"] = static_cast<double>(cases) / wall_s;
+  // CPU seconds per case (all threads): constant across jobs when the threads do not contend;
+  // busy cores = CPU time / wall time (2 for -j 2 on an idle 2-core machine).
+  state.counters["cpu_s_per_case"] = cpu_s / static_cast<double>(cases);
+  state.counters["busy_cores"] = cpu_s / wall_s;
 }
 
 BENCHMARK(BM_SweepThroughput)

@@ -6,7 +6,6 @@
 // Arguments: workload (0: 1-DOF model, paper_random_pid, 16 cases of 3 s; 1: full crane,
 // crane_jonswap, 8 cases of 10 s), jobs. Each case has its own seed.
 #include <benchmark/benchmark.h>
-
 #include <time.h>
 
 #include <chrono>

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <optional>
@@ -108,6 +109,9 @@ std::string_view DofName(Dof dof) {
 }
 
 RaoTable RaoTable::Load(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(path + ": is a folder, expected an RAO table (CSV file)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open RAO table");
   std::ostringstream text;

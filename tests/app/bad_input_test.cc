@@ -116,6 +116,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"rao_file_missing", kBench, "", "", "",
                  "--set vessel.motion=rao --set vessel.rao_file=no_such_rao.csv",
                  "vessel.rao_file"},
+        BadInput{"rao_file_is_a_folder", kBench, "", "", "",
+                 "--set vessel.motion=rao --set vessel.rao_file=../models",
+                 "vessel.rao_file: " + (kSource / "models").string() + ": is a folder"},
         // TOML syntax, unknown keys, wrong types.
         BadInput{"toml_syntax", "", "[run\nduration_s = 1\n", "", "", "", "toml_syntax.toml:1:"},
         BadInput{"unknown_key", "", MiniScenario("duraton_s = 5\n"), "", "", "",

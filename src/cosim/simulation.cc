@@ -94,6 +94,7 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
                           config_.crane->tip_site + "' and '" + config_.crane->mru_site + "'");
     } else {
       x_h0_m_ = config_.heave->At(0.0).x_m;
+      heave_stepper_ = std::make_unique<HeaveStepper>(config_.heave, config_.timestep_s);
       vessel_ = std::make_unique<PrescribedVessel>(model_,
                                                    std::vector<std::string>{config_.vessel_joint});
     }
@@ -101,8 +102,10 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
     controller_adr_ = 0;
     sensor_adr_ = config_.controller->state_size();
     coupling_adr_ = sensor_adr_ + sensors_->state_size();
-    vessel_cache_adr_ = coupling_adr_ + (coupling_ ? coupling_->state_size() : 0);
-    plugins_adr_ = vessel_cache_adr_ + (vessel_stepper_ ? vessel_stepper_->state_size() : 0);
+    motion_cache_adr_ = coupling_adr_ + (coupling_ ? coupling_->state_size() : 0);
+    motion_cache_size_ =
+        vessel_stepper_ ? vessel_stepper_->state_size() : heave_stepper_->state_size();
+    plugins_adr_ = motion_cache_adr_ + motion_cache_size_;
     plugins_ = BindPlugins(registry, model_, config_.plugin_overrides, plugins_adr_);
     cylinder_index_ = plugins_.size();
     for (std::size_t i = 0; i < plugins_.size(); ++i)
@@ -174,8 +177,8 @@ void Simulation::Reset(mjData* d) const {
   for (const auto& p : plugins_) p.impl->Reset(model_, d, p.State(d));
   double q[PrescribedVessel::kMaxJoints], qd[PrescribedVessel::kMaxJoints],
       qacc[PrescribedVessel::kMaxJoints];
-  VesselPose pose{};
-  VesselTargets(0.0, q, qd, qacc, &pose);
+  VesselState vessel;
+  VesselTargets(0.0, q, qd, qacc, &vessel);
   vessel_->SetState(d, q, qd);
   d->qpos[model_->jnt_qposadr[cylinder_joint_]] = config_.initial_stroke_m;
   if (coupling_) {
@@ -186,16 +189,16 @@ void Simulation::Reset(mjData* d) const {
     d->qvel[model_->jnt_dofadr[cylinder_joint_]] = qd[0];
   }
   mj_forward(model_, d);
-  sensors_->Reset(MruTruthWithPlant(d, 0.0, pose),
+  sensors_->Reset(MruTruthWithPlant(d, vessel),
                   {d->userdata + sensor_adr_, static_cast<std::size_t>(sensors_->state_size())});
 }
 
 void Simulation::VesselTargets(double t, double* q, double* qd, double* qacc,
-                               VesselPose* pose) const {
+                               VesselState* vessel) const {
   const double dt = config_.timestep_s;
   if (config_.crane) {
     const VesselPose now = config_.crane->vessel_motion->At(t);
-    if (pose) *pose = now;
+    if (vessel) vessel->pose = now;
     const VesselPose next = config_.crane->vessel_motion->At(t + dt);
     for (int i = 0; i < 3; ++i) {
       q[i] = now.position_m[i];
@@ -210,28 +213,35 @@ void Simulation::VesselTargets(double t, double* q, double* qd, double* qacc,
   }
   const HeaveSample now = config_.heave->At(t);
   const HeaveSample next = config_.heave->At(t + dt);
+  if (vessel) vessel->heave = now;
   q[0] = now.x_m;
   qd[0] = now.v_m_per_s;
   qacc[0] = (next.v_m_per_s - now.v_m_per_s) / dt;
 }
 
 void Simulation::StepVesselTargets(std::int64_t k, mjData* d, double* q, double* qd, double* qacc,
-                                   VesselPose* pose) const {
+                                   VesselState* vessel) const {
+  const std::span<double> cache{d->userdata + motion_cache_adr_,
+                                static_cast<std::size_t>(motion_cache_size_)};
+  const double dt = config_.timestep_s;
   if (!vessel_stepper_) {
-    VesselTargets(static_cast<double>(k) * config_.timestep_s, q, qd, qacc, pose);
+    double next_rate_m_per_s = 0;
+    heave_stepper_->Step(k, cache, &vessel->heave, &next_rate_m_per_s);
+    q[0] = vessel->heave.x_m;
+    qd[0] = vessel->heave.v_m_per_s;
+    qacc[0] = (next_rate_m_per_s - vessel->heave.v_m_per_s) / dt;
     return;
   }
-  const std::span<double> cache{d->userdata + vessel_cache_adr_,
-                                static_cast<std::size_t>(vessel_stepper_->state_size())};
+  VesselPose& pose = vessel->pose;
   double next_velocity[kNumDof];
-  vessel_stepper_->Step(k, cache, pose, next_velocity);
+  vessel_stepper_->Step(k, cache, &pose, next_velocity);
   for (int i = 0; i < 3; ++i) {
-    q[i] = pose->position_m[i];
-    q[3 + i] = pose->euler_rad[i];
+    q[i] = pose.position_m[i];
+    q[3 + i] = pose.euler_rad[i];
   }
   for (int i = 0; i < kNumDof; ++i) {
-    qd[i] = pose->velocity[i];
-    qacc[i] = (next_velocity[i] - pose->velocity[i]) / config_.timestep_s;
+    qd[i] = pose.velocity[i];
+    qacc[i] = (next_velocity[i] - pose.velocity[i]) / dt;
   }
   for (int i = kNumDof; i < vessel_->size(); ++i) q[i] = qd[i] = qacc[i] = 0.0;  // locked crane
 }
@@ -243,8 +253,9 @@ void Simulation::PrescribeVessel(mjData* d, double t_s) const {
   vessel_->SetState(d, q, qd);
 }
 
-HeaveSample Simulation::TipHeave(const mjData* d, double t, const VesselPose& p) const {
-  if (!config_.crane) return config_.heave->At(t);
+HeaveSample Simulation::TipHeave(const mjData* d, const VesselState& vessel) const {
+  if (!config_.crane) return vessel.heave;
+  const VesselPose& p = vessel.pose;
   mjtNum v6[6];
   mj_objectVelocity(model_, d, mjOBJ_SITE, tip_site_, v6, 0);
   HeaveSample h;
@@ -257,10 +268,11 @@ HeaveSample Simulation::TipHeave(const mjData* d, double t, const VesselPose& p)
   return h;
 }
 
-PlantTruth Simulation::MruTruthWithPlant(const mjData* d, double t, const VesselPose& p) const {
+PlantTruth Simulation::MruTruthWithPlant(const mjData* d, const VesselState& vessel) const {
   PlantTruth truth;
+  const VesselPose& p = vessel.pose;
   if (!config_.crane) {
-    const HeaveSample h = config_.heave->At(t);
+    const HeaveSample& h = vessel.heave;
     truth.heave_m = h.x_m;
     truth.heave_rate_m_per_s = h.v_m_per_s;
     truth.heave_accel_m_per_s2 = h.a_m_per_s2;
@@ -295,14 +307,14 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
   const double t = static_cast<double>(k) * dt;  // exact; d->time accumulates rounding
   double q[PrescribedVessel::kMaxJoints], qd[PrescribedVessel::kMaxJoints],
       qacc[PrescribedVessel::kMaxJoints];
-  VesselPose pose{};  // evaluated once per step: the sum over wave components is the cost
-  StepVesselTargets(k, d, q, qd, qacc, &pose);
+  VesselState vessel;  // evaluated once per step: the sum over wave components is the cost
+  StepVesselTargets(k, d, q, qd, qacc, &vessel);
   vessel_->SetState(d, q, qd);
   mju_zero(d->qfrc_applied, model_->nv);
   mj_step1(model_, d);
 
   const BoundInstance& cyl = cylinder();
-  const PlantTruth truth = MruTruthWithPlant(d, t, pose);
+  const PlantTruth truth = MruTruthWithPlant(d, vessel);
   std::span<double> sensor_state{d->userdata + sensor_adr_,
                                  static_cast<std::size_t>(sensors_->state_size())};
   const Measurements meas = sensors_->Measure(k, truth, sensor_state);
@@ -314,7 +326,7 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
     command = config_.controller->Command(meas, ctrl_state, controller_period_steps_ * dt);
 
   if (record) {
-    const HeaveSample tip = TipHeave(d, t, pose);
+    const HeaveSample tip = TipHeave(d, vessel);
     record->time_s = t;
     record->heave = tip;
     record->payload_z_m = d->xpos[3 * payload_body_ + 2];

@@ -17,6 +17,7 @@
 #include "cosim/payload_coupling.h"
 #include "plugin/registry.h"
 #include "sea/heave_signal.h"
+#include "sea/heave_stepper.h"
 #include "sensors/sensor_layer.h"
 #include "vessel/prescribed_motion.h"
 #include "vessel/vessel_motion.h"
@@ -111,19 +112,24 @@ class Simulation {
   std::int64_t StepIndex(const mjData* d) const;
 
  private:
-  // Ground truth for the sensor layer at t: MRU (1-DOF: vessel heave) and plant signals.
-  PlantTruth MruTruthWithPlant(const mjData* d, double t, const VesselPose& pose) const;
+  // The sea-driven motion at one instant: the full crane's vessel pose, or the 1-DOF heave.
+  struct VesselState {
+    VesselPose pose{};
+    HeaveSample heave;
+  };
+  // Ground truth for the sensor layer: MRU (1-DOF: vessel heave) and plant signals.
+  PlantTruth MruTruthWithPlant(const mjData* d, const VesselState& vessel) const;
   std::span<double> CouplingState(mjData* d) const {
     return {d->userdata + coupling_adr_, static_cast<std::size_t>(coupling_->state_size())};
   }
   // Vessel joint targets at t: positions, velocities, and the exact velocity change to t + dt.
-  // `pose` (may be null) receives the full-crane vessel pose at t. Direct evaluation, any t.
-  void VesselTargets(double t, double* q, double* qd, double* qacc, VesselPose* pose) const;
-  // The same for macro step k of d, through the phasor recurrence cached in d's userdata.
+  // `vessel` (may be null) receives the motion at t. Direct evaluation, any t.
+  void VesselTargets(double t, double* q, double* qd, double* qacc, VesselState* vessel) const;
+  // The same for macro step k of d, through the phasor recurrences cached in d's userdata.
   void StepVesselTargets(std::int64_t k, mjData* d, double* q, double* qd, double* qacc,
-                         VesselPose* pose) const;
+                         VesselState* vessel) const;
   // True crane-tip heave (1-DOF: the vessel heave) after kinematics at t.
-  HeaveSample TipHeave(const mjData* d, double t, const VesselPose& pose) const;
+  HeaveSample TipHeave(const mjData* d, const VesselState& vessel) const;
 
   void CheckState(const mjData* d) const;
 
@@ -133,11 +139,12 @@ class Simulation {
   std::size_t cylinder_index_ = 0;
   std::unique_ptr<PrescribedVessel> vessel_;
   std::unique_ptr<PayloadCoupling> coupling_;
-  std::unique_ptr<VesselMotionStepper> vessel_stepper_;  // full crane only
+  std::unique_ptr<VesselMotionStepper> vessel_stepper_;  // full crane
+  std::unique_ptr<HeaveStepper> heave_stepper_;          // 1-DOF
   int coupling_adr_ = 0, tip_site_ = -1, mru_site_ = -1;
   // userdata: [controller | sensors | coupling | vessel motion cache | plugins]; the caches
-  // (the tail of the coupling's span, the vessel cache) are not integrated state.
-  int vessel_cache_adr_ = 0, plugins_adr_ = 0;
+  // (the tail of the coupling's span, the vessel motion cache) are not integrated state.
+  int motion_cache_adr_ = 0, motion_cache_size_ = 0, plugins_adr_ = 0;
   double tip_z0_m_ = 0;
   std::unique_ptr<SensorLayer> sensors_;
   int controller_adr_ = 0, sensor_adr_ = 0, payload_body_ = -1, cylinder_joint_ = -1;

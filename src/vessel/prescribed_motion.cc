@@ -18,6 +18,34 @@ PrescribedVessel::PrescribedVessel(const mjModel* m, const std::vector<std::stri
     dof_[n_] = m->jnt_dofadr[j];
     ++n_;
   }
+  leading_ = true;
+  for (int i = 0; i < n_; ++i) leading_ = leading_ && dof_[i] == i;
+}
+
+// mj_solveLD (MuJoCo 2.2.2, engine_core_smooth.c) on e_c for c < n, restricted to DOFs < n:
+// x ← L⁻ᵀx (only ancestors of nonzero entries change), x ← D⁻¹x, x ← L⁻¹x (row i reads its
+// ancestors only). A DOF's ancestors have smaller indices, so DOFs ≥ n never enter.
+void PrescribedVessel::LeadingInverseBlock(const mjModel* m, const mjData* d,
+                                           double out[kMaxJoints][kMaxJoints + 1]) const {
+  for (int c = 0; c < n_; ++c) {
+    double x[kMaxJoints] = {};
+    x[c] = 1.0;
+    for (int i = n_ - 1; i >= 0; --i) {
+      const double tmp = x[i];
+      if (m->dof_simplenum[i] || tmp == 0.0) continue;
+      int adr = m->dof_Madr[i] + 1;
+      for (int j = m->dof_parentid[i]; j >= 0; j = m->dof_parentid[j]) x[j] -= d->qLD[adr++] * tmp;
+    }
+    for (int i = 0; i < n_; ++i) x[i] *= d->qLDiagInv[i];
+    for (int i = 0; i < n_; ++i) {
+      if (m->dof_simplenum[i]) continue;
+      int adr = m->dof_Madr[i] + 1;
+      double tmp = x[i];
+      for (int j = m->dof_parentid[i]; j >= 0; j = m->dof_parentid[j]) tmp -= d->qLD[adr++] * x[j];
+      x[i] = tmp;
+    }
+    for (int i = 0; i < n_; ++i) out[i][c] = x[i];
+  }
 }
 
 void PrescribedVessel::SetState(mjData* d, const double* q, const double* qd) const {
@@ -41,10 +69,14 @@ void PrescribedVessel::ApplyComputedTorque(const mjModel* m, mjData* d,
   mj_solveM(m, d, minv_f, f, 1);
   // A = (M⁻¹)_vv (n×n), b = a − (M⁻¹ f)_v.
   double A[kMaxJoints][kMaxJoints + 1];
-  for (int j = 0; j < n_; ++j) {
-    for (int i = 0; i < nv; ++i) e[i] = i == dof_[j] ? 1.0 : 0.0;
-    mj_solveM(m, d, minv_e, e, 1);
-    for (int i = 0; i < n_; ++i) A[i][j] = minv_e[dof_[i]];
+  if (leading_) {
+    LeadingInverseBlock(m, d, A);
+  } else {
+    for (int j = 0; j < n_; ++j) {
+      for (int i = 0; i < nv; ++i) e[i] = i == dof_[j] ? 1.0 : 0.0;
+      mj_solveM(m, d, minv_e, e, 1);
+      for (int i = 0; i < n_; ++i) A[i][j] = minv_e[dof_[i]];
+    }
   }
   for (int i = 0; i < n_; ++i) A[i][n_] = target[i] - minv_f[dof_[i]];
   // Gaussian elimination with partial pivoting on the small, symmetric positive-definite system.

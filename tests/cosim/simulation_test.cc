@@ -52,6 +52,27 @@ TEST(SimulationState, PluginStateSurvivesCopyData) {
   mj_deleteData(original);
 }
 
+// The motion caches in userdata (vessel phasors, payload wave phasors, the 1-DOF irregular
+// heave's phasors) are copied with the rest: a copy taken between two resyncs continues
+// bit-identically, across the next resyncs (every 1000 steps).
+TEST(SimulationState, SeaStateCachesSurviveCopyData) {
+  const auto registry = ahcsim::MakeDefaultRegistry();
+  for (const char* scenario :
+       {"scenarios/crane_sea_state4.toml", "scenarios/paper_random_dob_ancc.toml"}) {
+    const auto sc = ahcsim::LoadScenarioFile(scenario, {});
+    const ahcsim::Simulation sim(registry, ahcsim::BuildSimulationConfig(sc));
+    mjData* original = sim.MakeData();
+    RunSteps(sim, original, 1500);
+    mjData* copy = mj_makeData(sim.model());
+    mj_copyData(copy, sim.model(), original);
+    const auto a = RunSteps(sim, original, 2000);
+    const auto b = RunSteps(sim, copy, 2000);
+    EXPECT_TRUE(BitIdentical(a, b)) << scenario;
+    mj_deleteData(copy);
+    mj_deleteData(original);
+  }
+}
+
 TEST(SimulationState, ResetRestoresTheInitialState) {
   const auto registry = ahcsim::MakeDefaultRegistry();
   const auto sim = MakeSim(registry);

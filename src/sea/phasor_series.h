@@ -1,0 +1,60 @@
+// Sums of harmonics s_c(t) = Σ_k Re(C_kc e^{iω_k t}) and their first two derivatives on the
+// macro-step grid t_k = k·dt, without a sin and cos per component per step. The co-simulation
+// needs the value, rate and acceleration at t_k and the rate at t_{k+1} every step (the vessel's
+// six RAO DOFs, the 1-DOF benchmark's irregular heave).
+//
+// Each component's phasor z_k = e^{iω t_k} advances by the exact rotation R = e^{iω dt}
+// (z_{k+1} = z_k·R), kept in a caller-owned state span (mjData::userdata) with the rates at the
+// cached step, so a step that follows its predecessor evaluates no trigonometric function and
+// the rate at t_{k+1} computed by step k is reused, bit for bit, as the rate at t_k by step
+// k + 1. Every resync_steps steps (and on the first step, or a step out of sequence) the phasors
+// are recomputed directly as cos/sin(ω t), so rounding cannot accumulate beyond one interval:
+// about 1e-14 of the amplitude after 1000 steps; without resync the drift over a 3 h record at
+// 1 ms stays near 1e-10 (tests/sea/phasor_series_test.cc, tests/vessel/).
+//
+// Deterministic: the result at step k depends only on k and the resync rule, so a state copied
+// with the rest of mjData continues bit-identically.
+#pragma once
+
+#include <complex>
+#include <cstdint>
+#include <memory>
+#include <span>
+
+namespace ahcsim {
+
+class PhasorSeries {
+ public:
+  static constexpr int kMaxChannels = 6;
+  static constexpr int kDefaultResyncSteps = 1000;
+
+  // coefficients[k·channels + c] = C_kc for component k with frequency omega[k] >= 0.
+  // 1 <= channels <= kMaxChannels, dt_s > 0, resync_steps >= 1; throws std::invalid_argument.
+  PhasorSeries(std::span<const double> omega_rad_per_s,
+               std::span<const std::complex<double>> coefficients, int channels, double dt_s,
+               int resync_steps = kDefaultResyncSteps);
+
+  // Doubles of state; an all-zero state (mj_resetData) means "nothing cached".
+  int state_size() const;
+  int channels() const { return channels_; }
+
+  // (k, state) => per channel s, ṡ, s̈ at t_k = k·dt and ṡ at t_{k+1}; the state moves to
+  // step k + 1. Each output has channels() entries.
+  void Step(std::int64_t k, std::span<double> state, double* value, double* rate, double* accel,
+            double* next_rate) const;
+
+ private:
+  enum Header : int { kCachedStepPlusOne = 0, kCachedRate = 1, kHeaderSize = 1 + kMaxChannels };
+  struct Blocks;  // per pair of components, in vector registers (the .cc)
+  // Direct z = e^{iω t} at step k.
+  void ExactPhasors(std::int64_t k, double* z) const;
+  // Σ_k −ω_k Im(C_kc z_k) per channel.
+  void Rate(const double* z, double* rate) const;
+
+  int channels_;
+  double dt_s_;
+  int resync_steps_;
+  std::shared_ptr<const Blocks> data_;
+};
+
+}  // namespace ahcsim

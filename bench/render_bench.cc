@@ -60,7 +60,7 @@ void BM_RenderFrame(benchmark::State& state) {
   config.shadows = config.reflections = state.range(2) != 0;
   config.sea_elevation_m = snap.sea;
   const bool encode = state.range(3) != 0;
-  SceneRenderer scene(snap.sim->model(), config);
+  SceneRenderer scene(snap.sim->render_model(), config);
   std::unique_ptr<EncoderThread> encoder;
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("ahcsim_bench_" + std::to_string(::getpid()) + ".mp4"))
@@ -123,7 +123,7 @@ void BM_EncodeFrame(benchmark::State& state) {
   config.sea_elevation_m = snap.sea;
   std::vector<RgbImage> frames(kFps);
   {
-    SceneRenderer scene(snap.sim->model(), config);
+    SceneRenderer scene(snap.sim->render_model(), config);
     for (int i = 0; i < kFps; ++i) {
       const double t_s = kSnapshot_s + static_cast<double>(i) / kFps;
       mjData* shown = scene.mutable_data();

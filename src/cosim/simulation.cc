@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <mutex>
 
+#include "cosim/model_loader.h"
+
 namespace ahcsim {
 
 namespace {
@@ -14,23 +16,6 @@ constexpr double kPressureBound_Pa = 1e9;
 
 void ThrowMujocoError(const char* msg) {
   throw ConfigError(std::string("MuJoCo: ") + msg);
-}
-
-mjModel* LoadModel(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw ConfigError("run.model: " + path + ": no such model file");
-  char error[1024] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  if (!m) {
-    // MuJoCo's message spans lines (element, line number); keep it on one line.
-    std::string text = error[0] ? error : "cannot load model";
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    for (char& c : text)
-      if (c == '\n') c = ' ';
-    throw ConfigError("run.model: " + path + ": " + text);
-  }
-  return m;
 }
 
 int IndexOf(const std::vector<SignalSpec>& specs, const std::string& name) {
@@ -51,10 +36,14 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
   InstallMujocoErrorHandler();
   if (!config_.heave && !config_.crane) throw ConfigError("simulation: no vessel motion");
   if (!config_.controller) throw ConfigError("simulation: no controller");
-  model_ = LoadModel(config_.model_path);
+  const LoadedModels models = LoadModels(config_.model_path, config_.strip_visual_elements);
+  model_ = models.physics;
+  render_model_ = models.full;
   try {
-    model_->opt.timestep = config_.timestep_s;
-    if (!config_.payload_weight) mju_zero3(model_->opt.gravity);
+    for (mjModel* m : {model_, render_model_}) {
+      m->opt.timestep = config_.timestep_s;
+      if (!config_.payload_weight) mju_zero3(m->opt.gravity);
+    }
     payload_body_ = mj_name2id(model_, mjOBJ_BODY, config_.payload_body.c_str());
     if (payload_body_ < 0)
       throw ConfigError(config_.model_path + ": no payload body named '" + config_.payload_body +
@@ -137,12 +126,14 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
                         " Hz must divide the step rate " + FormatNumber(1.0 / config_.timestep_s) +
                         " Hz into a whole number of steps");
   } catch (...) {
+    if (render_model_ != model_) mj_deleteModel(render_model_);
     mj_deleteModel(model_);
     throw;
   }
 }
 
 Simulation::~Simulation() {
+  if (render_model_ != model_) mj_deleteModel(render_model_);
   mj_deleteModel(model_);
 }
 

@@ -27,6 +27,9 @@ namespace ahcsim {
 
 struct SimulationConfig {
   std::string model_path;
+  // Step a copy of the model without its visual-only geoms, cameras and lights (same dynamics,
+  // checked at load; cosim/model_loader.h). Renderers draw render_model().
+  bool strip_visual_elements = true;
   ConfigOverrides plugin_overrides;  // "<instance>:<key>" => value text
   double timestep_s = 1e-3;
   double payload_mass_kg = 0.0;  // 0: keep the model's mass
@@ -92,6 +95,9 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   const mjModel* model() const { return model_; }
+  // The model as written, with every visual element: for renderers only (same qpos layout as
+  // model(); never step it with this Simulation's mjData).
+  const mjModel* render_model() const { return render_model_; }
   // A fresh mjData at t = 0 (caller owns it; free with mj_deleteData).
   mjData* MakeData() const;
   // Resets d to t = 0: initial stroke, vessel at x_h(0), plugin, sensor and controller state.
@@ -134,7 +140,8 @@ class Simulation {
   void CheckState(const mjData* d) const;
 
   SimulationConfig config_;
-  mjModel* model_ = nullptr;
+  mjModel* model_ = nullptr;         // physics (possibly stripped)
+  mjModel* render_model_ = nullptr;  // as written; == model_ when nothing was stripped
   std::vector<BoundInstance> plugins_;
   std::size_t cylinder_index_ = 0;
   std::unique_ptr<PrescribedVessel> vessel_;

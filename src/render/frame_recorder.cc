@@ -57,7 +57,7 @@ FrameRecorder::FrameRecorder(const Simulation& sim, const SceneConfig& scene,
       sig_x_p_(sim.signal_index("x_p_m")) {
   SceneConfig config = scene;
   config.payload_body = sim.config().payload_body;
-  scene_ = std::make_unique<SceneRenderer>(sim.model(), config);
+  scene_ = std::make_unique<SceneRenderer>(sim.render_model(), config);
   qpos_k_.resize(static_cast<std::size_t>(sim.model()->nq));
   if (times_.count > 0) next_frame_step_ = StepOf(times_.time_s(0));
 

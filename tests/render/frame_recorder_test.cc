@@ -143,7 +143,7 @@ TEST(SceneRenderer, ParallelThreadsRenderTheSameFrame) {
     c.canvas.height_px = 90;
     c.layout = CameraLayout::kSplit;
     c.sea_elevation_m = RenderSeaSurface(sc, sim);
-    SceneRenderer scene(sim.model(), c);
+    SceneRenderer scene(sim.render_model(), c);
     scene.SetState(qpos.data(), 0.25);
     scene.Render({}, out);
   };

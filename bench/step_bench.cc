@@ -4,9 +4,11 @@
 // BM_StepCost/<model>: one benchmark iteration times one batch of kBatchSteps steps of each
 // stage below, interleaved, every batch from the same warmed-up snapshot (mj_copyData), so the
 // ratios between stages come from one run on one machine load. Stages, each adding to the last:
-//   bare        mj_step on the Simulation's own mjModel: no plugin, controller, sensors, vessel
+//   bare        mj_step on the Simulation's own mjModel (the MJCF without its visual-only geoms,
+//               cameras and lights, cosim/model_loader.h): no plugin, controller, sensors, vessel
 //               prescription, hoist line or wave loads (the vessel joints are left free). This is
 //               what the reference numbers ("a bare MuJoCo 2.2.2 step") measure.
+//   bare_mjcf   the same on the MJCF as written (reported as bare_mjcf_us only).
 //   prescribed  the vessel prescribed as the co-simulation does it: motion at t and t + dt,
 //               mj_step1, computed torque, mj_step2 (1-DOF: the heave signal; crane: six RAO
 //               DOFs from the wave components).
@@ -101,6 +103,7 @@ class StageRunner {
     const auto warm_steps = std::llround(kWarmUp_s / sim_.timestep_s());
     for (long k = 0; k < warm_steps; ++k) sim_.Step(snapshot_, nullptr);
     work_ = mj_makeData(m_);
+    full_ = mj_makeData(sim_.render_model());
     // The coupled stage keeps its line state at the start of userdata (unused without the
     // plugin and controller): restart it from the snapshot's geometry.
     coupled_snapshot_ = mj_makeData(m_);
@@ -115,6 +118,7 @@ class StageRunner {
     mj_deleteData(snapshot_);
     mj_deleteData(coupled_snapshot_);
     mj_deleteData(work_);
+    mj_deleteData(full_);
   }
   bool crane() const { return coupling_ != nullptr; }
   double dt() const { return sim_.timestep_s(); }
@@ -124,6 +128,17 @@ class StageRunner {
     mj_copyData(work_, m_, snapshot_);
     const double t0 = ThreadSeconds();
     for (int i = 0; i < kBatchSteps; ++i) mj_step(m_, work_);
+    return Seconds(t0);
+  }
+  // The same bare step on the MJCF as written (with its visual-only geoms, cameras and lights).
+  double BareAsWritten() {
+    const mjModel* full = sim_.render_model();
+    mj_resetData(full, full_);
+    mju_copy(full_->qpos, snapshot_->qpos, full->nq);
+    mju_copy(full_->qvel, snapshot_->qvel, full->nv);
+    full_->time = snapshot_->time;
+    const double t0 = ThreadSeconds();
+    for (int i = 0; i < kBatchSteps; ++i) mj_step(full, full_);
     return Seconds(t0);
   }
   double Prescribed(bool with_coupling) {
@@ -201,6 +216,7 @@ class StageRunner {
   mjData* snapshot_ = nullptr;
   mjData* coupled_snapshot_ = nullptr;
   mjData* work_ = nullptr;
+  mjData* full_ = nullptr;
   StepRecord record_;
 };
 
@@ -210,13 +226,15 @@ void BM_StepCost(benchmark::State& state) {
   StageRunner runner(registry, c);
   // One untimed round so every stage has run (caches, lazily sized record vectors).
   runner.Bare();
+  runner.BareAsWritten();
   runner.Prescribed(false);
   if (runner.crane()) runner.Prescribed(true);
   runner.Cosim(false);
   runner.Cosim(true);
-  double bare = 0, prescribed = 0, coupled = 0, cosim = 0, record = 0;
+  double bare = 0, bare_as_written = 0, prescribed = 0, coupled = 0, cosim = 0, record = 0;
   for (auto _ : state) {
     bare += runner.Bare();
+    bare_as_written += runner.BareAsWritten();
     prescribed += runner.Prescribed(false);
     if (runner.crane()) coupled += runner.Prescribed(true);
     const double one_cosim = runner.Cosim(false);
@@ -229,6 +247,7 @@ void BM_StepCost(benchmark::State& state) {
   const auto realtime = [&](double total_s) { return steps * runner.dt() / total_s; };
   auto& k = state.counters;
   k["bare_us"] = per_step_us(bare);
+  k["bare_mjcf_us"] = per_step_us(bare_as_written);
   k["prescribed_us"] = per_step_us(prescribed);
   if (runner.crane()) k["coupled_us"] = per_step_us(coupled);
   k["cosim_us"] = per_step_us(cosim);

@@ -291,9 +291,9 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
     return 4;
   }
   video.reset();  // releases the GL context before the plots make theirs
+  csv.Commit();    // waits for the CSV worker's last rows: part of the run's wall time
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  csv.Commit();
 
   const Metrics m = metrics.Result();
   const double sim_time = failure.empty() ? duration : failure_time;

@@ -1,0 +1,44 @@
+// summary.json's timing keys: sim_time_s and steps from the run, wall_time_s within the
+// command's own wall time, realtime_factor = sim_time_s / wall_time_s.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/build.h"
+#include "app/run.h"
+
+namespace ahcsim {
+namespace {
+
+TEST(RunTiming, SummaryTimesAreConsistent) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("ahcsim_run_timing_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const Scenario scenario =
+      LoadScenarioFile("scenarios/bench_spool_sine.toml", {"output.plots=false"});
+  RunOptions options;
+  options.output_dir = dir.string();
+  options.quiet = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(RunScenarioCommand(scenario, options), 0);
+  const double outer_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("sim_time_s").get<double>(), scenario.Number("run.duration_s"));
+  // Steps k = 0 .. n: the last one records t = duration.
+  EXPECT_EQ(j.at("steps").get<long>(), std::lround(scenario.Number("run.duration_s") / 1e-3) + 1);
+  const double wall_s = j.at("wall_time_s").get<double>();
+  EXPECT_GT(wall_s, 0.0);
+  EXPECT_LE(wall_s, outer_s);  // the loop and its outputs, not model loading or plots
+  EXPECT_DOUBLE_EQ(j.at("realtime_factor").get<double>(),
+                   j.at("sim_time_s").get<double>() / wall_s);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ahcsim

@@ -8,6 +8,8 @@
 #include <mutex>
 #include <string_view>
 
+#include "cosim/model_loader.h"
+
 namespace ahcsim {
 
 namespace {
@@ -35,7 +37,8 @@ std::string OneLine(std::string text) {
   return text;
 }
 
-mjModel* LoadModel(const std::string& path) {
+// Refuses a model path that is not a readable file before MuJoCo sees it.
+void CheckModelFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError("run.model: " + path + ": is a folder, expected an MJCF (.xml) file");
@@ -43,12 +46,6 @@ mjModel* LoadModel(const std::string& path) {
     throw ConfigError("run.model: " + path + ": no such model file");
   if (!std::filesystem::is_regular_file(path, ec))
     throw ConfigError("run.model: " + path + ": not a regular file, expected an MJCF (.xml) file");
-  char error[1024] = "";
-  ClearMujocoWarning();
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  if (!m)
-    throw ConfigError("run.model: " + path + ": " + OneLine(error[0] ? error : "cannot load"));
-  return m;
 }
 
 // The first line of an MJCF file with a NaN in an attribute value ("nan", "-NaN"), or 0.
@@ -107,11 +104,17 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
   InstallMujocoErrorHandler();
   if (!config_.heave && !config_.crane) throw ConfigError("simulation: no vessel motion");
   if (!config_.controller) throw ConfigError("simulation: no controller");
-  model_ = LoadModel(config_.model_path);
+  CheckModelFile(config_.model_path);
+  ClearMujocoWarning();
+  const LoadedModels models = LoadModels(config_.model_path, config_.strip_visual_elements);
   const std::string load_warning = LastMujocoWarning();
+  model_ = models.physics;
+  render_model_ = models.full;
   try {
-    model_->opt.timestep = config_.timestep_s;
-    if (!config_.payload_weight) mju_zero3(model_->opt.gravity);
+    for (mjModel* m : {model_, render_model_}) {
+      m->opt.timestep = config_.timestep_s;
+      if (!config_.payload_weight) mju_zero3(m->opt.gravity);
+    }
     payload_body_ = mj_name2id(model_, mjOBJ_BODY, config_.payload_body.c_str());
     if (payload_body_ < 0)
       throw ConfigError(config_.model_path + ": no payload body named '" + config_.payload_body +
@@ -214,12 +217,14 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
                         " Hz into a whole number of steps (valid: " +
                         FormatNumber(1.0 / config_.timestep_s) + " Hz / n for a whole n >= 1)");
   } catch (...) {
+    if (render_model_ != model_) mj_deleteModel(render_model_);
     mj_deleteModel(model_);
     throw;
   }
 }
 
 Simulation::~Simulation() {
+  if (render_model_ != model_) mj_deleteModel(render_model_);
   mj_deleteModel(model_);
 }
 

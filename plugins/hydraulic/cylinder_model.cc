@@ -45,7 +45,8 @@ FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, doub
                                const CylinderParams& p, FluidFlows* flows_out,
                                bool with_pressure_valves) {
   FluidFlows f{};
-  f.valve = ComputeValveFlows(EffectiveSpool(s, command, p), s.P_i_Pa, s.P_o_Pa, p.valve);
+  f.valve = ComputeValveFlows(p.ports_blocked ? 0.0 : EffectiveSpool(s, command, p), s.P_i_Pa,
+                             s.P_o_Pa, p.valve);
   f.Q_leak_m3_per_s = p.C_ip_m3_per_s_Pa * (s.P_i_Pa - s.P_o_Pa);
   if (p.relief_enabled && with_pressure_valves) {
     f.Q_relief_i_m3_per_s =

@@ -27,6 +27,10 @@ struct CylinderParams {
   double anticav_pressure_Pa, anticav_gain_m3_per_s_Pa;
   int max_substeps;
   double substep_stiffness_target;  // substeps chosen so that λ_max·h ≤ this
+  // Blocking (load-holding) valves between the servo valve and the cylinder ports, closed:
+  // no valve flow whatever the spool does (the spool keeps moving). Relief and anti-cavitation
+  // sit on the cylinder side and still act.
+  bool ports_blocked = false;
 };
 
 struct FluidState {

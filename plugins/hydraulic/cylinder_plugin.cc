@@ -41,7 +41,9 @@ class CylinderInstance final : public PluginInstance {
   void Signals(const mjModel* m, const mjData* d, std::span<const mjtNum> state,
                std::span<double> out) const override;
   int InputIndex(const std::string& name) const override {
-    return name == "spool_command" ? kStateCommand : -1;
+    if (name == "spool_command") return kStateCommand;
+    if (name == "blocking_valve") return kStateBlocking;
+    return -1;
   }
 
  private:
@@ -49,6 +51,9 @@ class CylinderInstance final : public PluginInstance {
   FluidState Fluid(std::span<const mjtNum> s) const {
     return {s[kStatePi], s[kStatePo], s[kStateSpool], s[kStateSpoolRate]};
   }
+  // The parameters in force at time t: the supply pressure after a supply loss, the valve
+  // blocked by the blocking valves.
+  CylinderParams ParamsAt(double t_s, std::span<const mjtNum> s) const;
   double Stroke(const mjData* d) const { return d->qpos[qpos_adr_]; }
   double StrokeRate(const mjData* d) const { return d->qvel[dof_adr_]; }
 
@@ -61,6 +66,8 @@ class CylinderInstance final : public PluginInstance {
   double rho_water_, drag_b2_kg_per_m_, drag_d_r_N_s_per_m_, displaced_volume_m3_;
   double end_stop_stiffness_, end_stop_damping_;
   double initial_P_o_fraction_;
+  // Plant faults (faults.valve_stuck, faults.supply_loss); negative start: never.
+  double valve_stuck_s_, supply_loss_s_, supply_loss_ramp_s_;
 };
 
 CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
@@ -142,6 +149,22 @@ CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
   end_stop_stiffness_ = c.Number("end_stop_stiffness_N_per_m");
   end_stop_damping_ = c.Number("end_stop_damping_N_s_per_m");
   initial_P_o_fraction_ = c.Number("initial_P_o_fraction");
+  valve_stuck_s_ = c.Number("fault_valve_stuck_s");
+  supply_loss_s_ = c.Number("fault_supply_loss_s");
+  supply_loss_ramp_s_ = c.Number("fault_supply_loss_ramp_s");
+}
+
+CylinderParams CylinderInstance::ParamsAt(double t_s, std::span<const mjtNum> s) const {
+  CylinderParams p = cyl_;
+  if (supply_loss_s_ >= 0.0 && t_s >= supply_loss_s_) {
+    // P_s falls linearly to tank over the ramp: the pump stops and the accumulator empties.
+    const double f = supply_loss_ramp_s_ > 0.0
+                         ? std::min(1.0, (t_s - supply_loss_s_) / supply_loss_ramp_s_)
+                         : 1.0;
+    p.valve.P_s_Pa = cyl_.valve.P_s_Pa + f * (cyl_.valve.P_t_Pa - cyl_.valve.P_s_Pa);
+  }
+  p.ports_blocked = s[kStateBlocking] > 0.5;
+  return p;
 }
 
 void CylinderInstance::Reset(const mjModel*, mjData*, std::span<mjtNum> s) const {
@@ -152,6 +175,9 @@ void CylinderInstance::Reset(const mjModel*, mjData*, std::span<mjtNum> s) const
   s[kStateSpoolRate] = 0.0;
   s[kStateCommand] = 0.0;
   s[kStateSubsteps] = 0.0;
+  s[kStateBlocking] = 0.0;
+  s[kStateStuck] = 0.0;
+  s[kStateStuckSpool] = 0.0;
 }
 
 AxialForces CylinderInstance::Forces(const mjModel* m, const mjData* d,
@@ -198,10 +224,28 @@ void CylinderInstance::Advance(const mjModel*, const mjData* d, std::span<mjtNum
   // so the swept volume matches the mechanical displacement exactly.
   const double v = StrokeRate(d);
   const double x_start = Stroke(d) - dt_s * v;
+  const double t_start = d->time - dt_s;
+  CylinderParams p = ParamsAt(t_start, s);
   FluidState f = Fluid(s);
-  s[kStateSubsteps] = AdvanceFluid(&f, x_start, v, s[kStateCommand], dt_s, cyl_);
+  // A stuck spool holds the position it had when the fault struck: the valve then sees that
+  // position as an ideal spool (no dynamics) whatever the command. Half a step of slack: d->time
+  // accumulates rounding.
+  if (valve_stuck_s_ >= 0.0 && s[kStateStuck] == 0.0 && t_start >= valve_stuck_s_ - 0.5 * dt_s) {
+    s[kStateStuck] = 1.0;
+    s[kStateStuckSpool] = EffectiveSpool(f, s[kStateCommand], cyl_);
+  }
+  double command = s[kStateCommand];
+  if (s[kStateStuck] != 0.0) {
+    p.spool = SpoolDynamics::kNone;
+    command = s[kStateStuckSpool];
+  }
+  s[kStateSubsteps] = AdvanceFluid(&f, x_start, v, command, dt_s, p);
   s[kStatePi] = f.P_i_Pa;
   s[kStatePo] = f.P_o_Pa;
+  if (s[kStateStuck] != 0.0) {
+    f.x_v = s[kStateStuckSpool];
+    f.v_v_per_s = 0.0;
+  }
   s[kStateSpool] = f.x_v;
   s[kStateSpoolRate] = f.v_v_per_s;
 }
@@ -209,20 +253,26 @@ void CylinderInstance::Advance(const mjModel*, const mjData* d, std::span<mjtNum
 void CylinderInstance::Signals(const mjModel* m, const mjData* d, std::span<const mjtNum> s,
                                std::span<double> out) const {
   const FluidState fluid = Fluid(s);
+  CylinderParams p = ParamsAt(d->time, s);
+  double command = s[kStateCommand];
+  if (s[kStateStuck] != 0.0) {
+    p.spool = SpoolDynamics::kNone;
+    command = s[kStateStuckSpool];
+  }
   FluidFlows flows{};
-  FluidDerivative(Stroke(d), StrokeRate(d), fluid, s[kStateCommand], cyl_, &flows);
+  FluidDerivative(Stroke(d), StrokeRate(d), fluid, command, p, &flows);
   const AxialForces f = Forces(m, d, s);
   const double values[] = {
       Stroke(d),
       StrokeRate(d),
       s[kStatePi],
       s[kStatePo],
-      EffectiveSpool(fluid, s[kStateCommand], cyl_),
+      EffectiveSpool(fluid, command, p),
       s[kStateCommand],
       flows.valve.Q_i_m3_per_s,
       flows.valve.Q_o_m3_per_s,
       flows.valve.Q_supply_m3_per_s,
-      cyl_.valve.P_s_Pa * flows.valve.Q_supply_m3_per_s,
+      p.valve.P_s_Pa * flows.valve.Q_supply_m3_per_s,
       flows.Q_relief_i_m3_per_s + flows.Q_relief_o_m3_per_s,
       flows.Q_anticav_i_m3_per_s + flows.Q_anticav_o_m3_per_s,
       f.hydraulic_N,
@@ -231,6 +281,8 @@ void CylinderInstance::Signals(const mjModel* m, const mjData* d, std::span<cons
       f.gas_N,
       f.end_stop_N,
       s[kStateSubsteps],
+      p.valve.P_s_Pa,
+      s[kStateBlocking],
   };
   std::copy(std::begin(values), std::end(values), out.begin());
 }
@@ -305,6 +357,13 @@ PluginSpec HydraulicCylinderSpec() {
       {"max_substeps", "1", 200, 1, 100000, true, true,
        "upper bound on pressure substeps per step"},
       Positive("substep_stiffness_target", "1", 0.5, 2.5, "target λ_max·h for the RK4 substeps"),
+      // Plant faults (set through the scenario's faults.valve_stuck and faults.supply_loss).
+      {"fault_valve_stuck_s", "s", -1, -1, 1e9, true, true,
+       "the spool sticks at its position from this time on; < 0: never"},
+      {"fault_supply_loss_s", "s", -1, -1, 1e9, true, true,
+       "supply pressure starts falling to P_t at this time; < 0: never"},
+      NonNegative("fault_supply_loss_ramp_s", "s", 0, 1e6,
+                  "time for the supply pressure to fall to P_t; 0: at once"),
   };
   s.signals = {
       {"x_p_m", "cylinder extension from mid-stroke"},
@@ -325,6 +384,8 @@ PluginSpec HydraulicCylinderSpec() {
       {"F_gas_N", "gas-spring support"},
       {"F_end_stop_N", "end-stop force"},
       {"substeps", "pressure substeps in the last step"},
+      {"P_s_Pa", "supply pressure (falls to P_t after fault_supply_loss_s)"},
+      {"blocking_valve", "1: blocking valves closed (fail-safe), 0: open"},
   };
   return s;
 }

@@ -14,7 +14,10 @@ enum CylinderState : int {
   kStateSpoolRate = 3,
   kStateCommand = 4,   // input: commanded spool, held between controller samples
   kStateSubsteps = 5,  // substeps used in the last macro step (diagnostic)
-  kCylinderStateSize = 6
+  kStateBlocking = 6,  // input: 1 closes the blocking (load-holding) valves, 0 opens them
+  kStateStuck = 7,     // fault_valve_stuck_s: 1 once the spool has stuck
+  kStateStuckSpool = 8,  // the spool position it stuck at
+  kCylinderStateSize = 9
 };
 
 PluginSpec HydraulicCylinderSpec();

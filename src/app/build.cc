@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "app/fault_config.h"
 #include "app/scenario_schema.h"
 #include "plugins/hydraulic/control/dob_ancc.h"
 #include "plugins/hydraulic/control/open_loop.h"
@@ -36,6 +37,8 @@ std::string ExactText(double v) {
   return std::string(buf, r.ptr);
 }
 
+}  // namespace
+
 NominalModel BuildNominal(const Scenario& s) {
   const std::string p = "controller.nominal.";
   NominalModel n;
@@ -52,6 +55,8 @@ NominalModel BuildNominal(const Scenario& s) {
   n.k_v = s.Number(p + "k_v");
   return n;
 }
+
+namespace {
 
 SensorImpairment BuildImpairment(const Scenario& s, const std::string& name) {
   const std::string p = "sensors." + name + ".";
@@ -250,6 +255,7 @@ SimulationConfig BuildSimulationConfig(const Scenario& s) {
     c.heave = BuildHeave(s);
   }
   c.controller_rate_hz = s.Number("controller.rate_hz");
+  ApplyFaults(s, &c);  // faults.* and the fault supervisor (controller.supervisor.*)
   return c;
 }
 

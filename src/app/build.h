@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cosim/simulation.h"
+#include "plugins/hydraulic/control/nominal_model.h"
 #include "plugin/registry.h"
 #include "scenario/scenario.h"
 
@@ -24,6 +25,8 @@ SimulationConfig BuildSimulationConfig(const Scenario& scenario);
 
 std::shared_ptr<const HeaveSignal> BuildHeave(const Scenario& scenario);
 std::shared_ptr<const Controller> BuildController(const Scenario& scenario);
+// The controller's own plant model, controller.nominal.*.
+NominalModel BuildNominal(const Scenario& scenario);
 SensorLayerConfig BuildSensors(const Scenario& scenario);
 // Full crane: wave field, RAO vessel motion, hoist line and payload hydrodynamics.
 std::shared_ptr<const SimulationConfig::Crane> BuildCrane(const Scenario& scenario,

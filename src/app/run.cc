@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "app/build.h"
+#include "app/fault_config.h"
 #include "cosim/simulation.h"
 #include "io/atomic_file.h"
 #include "io/csv_writer.h"
@@ -317,10 +318,12 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   j["events"] = events;
   Json counts = Json::object();
   for (const char* type :
-       {"end_stop", "relief", "cavitation", "slack_line", "snap_load", "divergence"})
+       {"end_stop", "relief", "cavitation", "slack_line", "snap_load", "divergence",
+        "fault_detected", "safe_state"})
     counts[type] =
         metrics.event_count(type) + (std::string(type) == "divergence" && !failure.empty());
   j["event_counts"] = counts;
+  j["faults"] = FaultReportJson(scenario, metrics.events());
   if (want_video)
     j["video"] = {{"file", "video.mp4"},
                   {"frames", frames},

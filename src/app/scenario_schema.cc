@@ -1,5 +1,7 @@
 #include "app/scenario_schema.h"
 
+#include "app/fault_config.h"
+
 namespace ahcsim {
 
 namespace {
@@ -74,6 +76,7 @@ void AddNominal(ScenarioSchema& s) {
 
 void AddPlant(ScenarioSchema& s, const PluginSpec& spec) {
   for (const auto& a : spec.numeric_attributes) {
+    if (a.key.rfind("fault_", 0) == 0) continue;  // plant faults are set through faults.*
     KeySpec k = Number("plant." + a.key, a.unit, a.default_value, a.min, a.max, a.description,
                        a.min_inclusive);
     k.max_inclusive = a.max_inclusive;
@@ -209,6 +212,7 @@ ScenarioSchema BuildScenarioSchema(const PluginSpec& cylinder_spec) {
 
   AddPlant(s, cylinder_spec);
   AddCrane(s);
+  AddFaultKeys(s);
   s.Add(Number("metrics.settle_s", "s", 20, 0, 1e6, "metrics ignore t < settle"));
   s.Add(Positive("output.rate_hz", "Hz", 100, 1e5, "time-series output rate"));
   s.Add(Flag("output.plots", true,

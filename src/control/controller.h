@@ -8,10 +8,18 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "sensors/measurements.h"
 
 namespace ahcsim {
+
+// Something a controller wants in the run's record (summary.json `events`): a detected fault, a
+// change of operating mode. The co-simulation master stamps it with the sample's time.
+struct ControllerEvent {
+  std::string type;  // e.g. "fault_detected", "safe_state"
+  std::string detail;
+};
 
 class Controller {
  public:
@@ -27,6 +35,13 @@ class Controller {
   // Named internal values for the CSV (estimates, observer output); may be empty.
   virtual std::span<const char* const> DiagnosticNames() const { return {}; }
   virtual void Diagnostics(std::span<const double> /*state*/, std::span<double> /*out*/) const {}
+  // (state after a Command) => the events that Command raised, appended to `out`. Called once
+  // after every Command; the default raises none.
+  virtual void Events(std::span<const double> /*state*/,
+                      std::vector<ControllerEvent>* /*out*/) const {}
+  // (state after a Command) => true to close the cylinder's blocking (load-holding) valves, a
+  // fail-safe output beside the spool command; held until the next sample. Default: open.
+  virtual bool BlockingValveClosed(std::span<const double> /*state*/) const { return false; }
 };
 
 }  // namespace ahcsim

@@ -284,8 +284,14 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
                                static_cast<std::size_t>(config_.controller->state_size())};
   mjtNum& command = d->userdata[cyl.state_adr + cyl.impl->InputIndex("spool_command")];
   if (k == 0) config_.controller->Reset(meas, ctrl_state);
-  if (k % controller_period_steps_ == 0)
+  const bool sampled = k % controller_period_steps_ == 0;
+  if (sampled) {
     command = config_.controller->Command(meas, ctrl_state, controller_period_steps_ * dt);
+    // The controller's fail-safe output, where the plant has blocking valves.
+    if (const int blocking = cyl.impl->InputIndex("blocking_valve"); blocking >= 0)
+      d->userdata[cyl.state_adr + blocking] =
+          config_.controller->BlockingValveClosed(ctrl_state) ? 1.0 : 0.0;
+  }
 
   if (record) {
     const HeaveSample tip = TipHeave(d, t, pose);
@@ -300,6 +306,8 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
     cyl.impl->Signals(model_, d, cyl.State(d), record->plugin_signals);
     record->controller_diagnostics.resize(config_.controller->DiagnosticNames().size());
     config_.controller->Diagnostics(ctrl_state, record->controller_diagnostics);
+    record->controller_events.clear();
+    if (sampled) config_.controller->Events(ctrl_state, &record->controller_events);
   }
 
   for (const auto& p : plugins_) p.impl->Compute(model_, d, p.State(d));

@@ -80,6 +80,7 @@ struct StepRecord {
   double command = 0;                  // spool command held this step
   std::vector<double> plugin_signals;  // PluginSpec::signals of the cylinder instance
   std::vector<double> controller_diagnostics;
+  std::vector<ControllerEvent> controller_events;  // raised by this step's controller sample
 };
 
 class Simulation {

@@ -23,14 +23,16 @@ std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   return 0;
 }
 
+void MetricsAccumulator::Counted(double t, const std::string& type, const std::string& detail) {
+  auto it =
+      std::find_if(counts_.begin(), counts_.end(), [&](const auto& c) { return c.first == type; });
+  if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
+  if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, detail});
+}
+
 void MetricsAccumulator::Onset(bool active, bool* was_active, double t, const char* type,
                                const std::string& detail) {
-  if (active && !*was_active) {
-    auto it = std::find_if(counts_.begin(), counts_.end(),
-                           [&](const auto& c) { return c.first == type; });
-    if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
-    if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, detail});
-  }
+  if (active && !*was_active) Counted(t, type, detail);
   *was_active = active;
 }
 
@@ -44,6 +46,7 @@ void MetricsAccumulator::Add(const StepRecord& r) {
   Onset(r.line.slack, &in_slack_, r.time_s, "slack_line", "hoist line went slack");
   Onset(r.line.snap, &in_snap_, r.time_s, "snap_load",
         "line tension " + FormatNumber(r.line.max_tension_N) + " N above the snap threshold");
+  for (const ControllerEvent& e : r.controller_events) Counted(r.time_s, e.type, e.detail);
   if (r.time_s < settle_s_ - 1e-12) return;
 
   const double payload = r.payload_z_m, tip = r.heave.x_m;

@@ -12,7 +12,8 @@ namespace ahcsim {
 
 struct Event {
   double time_s;
-  std::string type;  // "end_stop", "relief", "cavitation", "divergence"
+  std::string type;  // "end_stop", "relief", "cavitation", "divergence", controller events
+                     // ("fault_detected", "safe_state")
   std::string detail;
 };
 
@@ -45,6 +46,7 @@ class MetricsAccumulator {
 
  private:
   void Onset(bool active, bool* was_active, double t, const char* type, const std::string& detail);
+  void Counted(double t, const std::string& type, const std::string& detail);
 
   double settle_s_, spool_limit_, dt_s_;
   int sig_P_i_, sig_P_o_, sig_supply_power_, sig_relief_, sig_anticav_, sig_end_stop_, sig_x_p_;

@@ -119,7 +119,7 @@ void CheckSpan(std::span<double> state, int size) {
 }  // namespace
 
 SensorLayer::SensorLayer(const SensorLayerConfig& config, double macro_step_s)
-    : config_(config), dt_s_(macro_step_s) {
+    : config_(config), faults_(config.faults), dt_s_(macro_step_s) {
   static_assert(kPrevStrokeSlot == kHeldSlot + kNumChannels);
   if (!(macro_step_s > 0.0) || !std::isfinite(macro_step_s)) {
     throw std::invalid_argument("SensorLayer: macro step = " + Num(macro_step_s) +
@@ -165,7 +165,8 @@ SensorLayer::SensorLayer(const SensorLayerConfig& config, double macro_step_s)
       quantum_[c] = imp.quantisation;
     }
   }
-  state_size_ = offset;
+  faults_offset_ = offset;
+  state_size_ = offset + SensorFaults::kStateSize;
   CheckNonNegative("mru.rate_noise_std", config.mru_rate_noise_std_m_per_s);
   CheckNonNegative("mru.accel_noise_std", config.mru_accel_noise_std_m_per_s2);
   // MRU bias and quantisation are the heave channel's; rate and accel get delay and own noise.
@@ -214,6 +215,7 @@ void SensorLayer::Reset(const PlantTruth& truth0, std::span<double> state) const
   if (config_.stroke_rate_source == StrokeRateSource::kDifferentiated) {
     state[kHeldSlot + kStrokeRate] = 0.0;
   }
+  faults_.Reset(state.subspan(static_cast<std::size_t>(faults_offset_), SensorFaults::kStateSize));
 }
 
 // (k, truth(k·dt), state) => Measurements at k·dt; writes truth into the ring buffers, then
@@ -277,7 +279,9 @@ Measurements SensorLayer::Measure(std::int64_t step, const PlantTruth& truth,
   m.stroke_rate_m_per_s = state[kHeldSlot + kStrokeRate];
   m.P_i_Pa = state[kHeldSlot + kPressureIn];
   m.P_o_Pa = state[kHeldSlot + kPressureOut];
-  return m;
+  if (!config_.faults.any()) return m;
+  return faults_.Apply(
+      m, state.subspan(static_cast<std::size_t>(faults_offset_), SensorFaults::kStateSize));
 }
 
 }  // namespace ahcsim

@@ -13,6 +13,7 @@
 #include <span>
 
 #include "sensors/measurements.h"
+#include "sensors/sensor_faults.h"
 
 namespace ahcsim {
 
@@ -53,6 +54,7 @@ struct SensorLayerConfig {
   StrokeRateSource stroke_rate_source = StrokeRateSource::kMeasured;
   SensorImpairment pressure;  // both transducers
   std::uint64_t seed = 0;
+  SensorFaultConfig faults;  // applied to the output, after every impairment (faults.*)
 };
 
 class SensorLayer {
@@ -85,6 +87,8 @@ class SensorLayer {
   double Impair(int channel, std::int64_t sample_index, double delayed_value) const;
 
   SensorLayerConfig config_;
+  SensorFaults faults_;
+  int faults_offset_ = 0;  // the faults' span in the state
   double dt_s_;
   std::array<Group, 3> groups_{};
   std::array<double, kNumChannels> noise_std_{}, bias_{}, quantum_{};

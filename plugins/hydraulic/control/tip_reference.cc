@@ -37,6 +37,12 @@ class TipReferenced final : public Controller {
   void Diagnostics(std::span<const double> state, std::span<double> out) const override {
     inner_->Diagnostics(state, out);
   }
+  void Events(std::span<const double> state, std::vector<ControllerEvent>* out) const override {
+    inner_->Events(state, out);
+  }
+  bool BlockingValveClosed(std::span<const double> state) const override {
+    return inner_->BlockingValveClosed(state);
+  }
 
  private:
   std::shared_ptr<const Controller> inner_;

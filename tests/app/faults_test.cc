@@ -195,7 +195,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 // No fault, no detection: the supervisor stays silent on the study's cases with realistic
 // sensor noise and delay, and its pass-through leaves the run bit-identical.
-TEST(FaultSupervisor, NoFaultNoDetectionWithNoisyDelayedSensors) {
+TEST(FaultSupervisorCli, NoFaultNoDetectionWithNoisyDelayedSensors) {
   const std::string noise =
       "--set run.duration_s=40 --set sensors.mru.noise_std=0.01 "
       "--set sensors.mru.rate_noise_std=0.01 --set sensors.mru.accel_noise_std=0.05 "
@@ -212,7 +212,7 @@ TEST(FaultSupervisor, NoFaultNoDetectionWithNoisyDelayedSensors) {
   }
 }
 
-TEST(FaultSupervisor, PassThroughLeavesTheRunUnchanged) {
+TEST(FaultSupervisorCli, PassThroughLeavesTheRunUnchanged) {
   const std::string sets = "--set run.duration_s=30";
   const RunOutput on = RunCli("scenarios/paper_sine_dob_ancc.toml", sets);
   const RunOutput off = RunCli("scenarios/paper_sine_dob_ancc.toml",
@@ -228,7 +228,7 @@ TEST(FaultSupervisor, PassThroughLeavesTheRunUnchanged) {
 
 // Without the supervisor the same fault goes unnoticed, and the stuck valve drives the cylinder
 // into its stop: the check above can fail.
-TEST(FaultSupervisor, WithoutItAStuckValveRunsIntoTheStop) {
+TEST(FaultSupervisorCli, WithoutItAStuckValveRunsIntoTheStop) {
   const RunOutput r =
       RunCli("scenarios/faults/valve_stuck.toml", "--set controller.supervisor.enabled=false");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -236,7 +236,7 @@ TEST(FaultSupervisor, WithoutItAStuckValveRunsIntoTheStop) {
   EXPECT_GT(r.summary.at("event_counts").at("end_stop").get<int>(), 0);
 }
 
-TEST(FaultSupervisor, AFaultTableWithoutStartIsRefused) {
+TEST(FaultSupervisorCli, AFaultTableWithoutStartIsRefused) {
   const RunOutput r =
       RunCli("scenarios/paper_sine_dob_ancc.toml", "--set faults.stroke_sensor.mode=nan");
   EXPECT_EQ(r.status, 2) << r.err;
@@ -244,7 +244,7 @@ TEST(FaultSupervisor, AFaultTableWithoutStartIsRefused) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
-TEST(FaultSupervisor, AnMruDropoutHasNoZeroMode) {
+TEST(FaultSupervisorCli, AnMruDropoutHasNoZeroMode) {
   const RunOutput r =
       RunCli("scenarios/faults/mru_dropout.toml", "--set faults.mru_dropout.mode=zero");
   EXPECT_EQ(r.status, 2) << r.err;

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "app/build.h"
+#include "app/fault_config.h"
 #include "app/input_errors.h"
 #include "app/interrupt.h"
 #include "cosim/simulation.h"
@@ -355,12 +356,13 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
     return 4;
   }
   video.reset();  // releases the GL context before the plots make theirs
-  csv.Commit();    // waits for the CSV worker's last rows: part of the run's wall time
+  csv.Commit();   // waits for the CSV worker's last rows: part of the run's wall time
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   const Metrics m = metrics.Result();
   Json j = RunSummaryJson(scenario, metrics, failure, failure_time, k, wall_s, interrupted);
+  j["faults"] = FaultReportJson(scenario, metrics.events());
   if (want_video)
     j["video"] = {{"file", "video.mp4"},
                   {"frames", frames},

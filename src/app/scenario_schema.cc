@@ -1,6 +1,7 @@
 #include "app/scenario_schema.h"
 
 #include "app/dob_ancc_plus_keys.h"
+#include "app/fault_config.h"
 
 namespace ahcsim {
 
@@ -76,6 +77,7 @@ void AddNominal(ScenarioSchema& s) {
 
 void AddPlant(ScenarioSchema& s, const PluginSpec& spec) {
   for (const auto& a : spec.numeric_attributes) {
+    if (a.key.rfind("fault_", 0) == 0) continue;  // plant faults are set through faults.*
     KeySpec k = Number("plant." + a.key, a.unit, a.default_value, a.min, a.max, a.description,
                        a.min_inclusive);
     k.max_inclusive = a.max_inclusive;
@@ -213,6 +215,7 @@ ScenarioSchema BuildScenarioSchema(const PluginSpec& cylinder_spec) {
 
   AddPlant(s, cylinder_spec);
   AddCrane(s);
+  AddFaultKeys(s);
   s.Add(Number("metrics.settle_s", "s", 20, 0, 1e6, "metrics ignore t < settle"));
   s.Add(Positive("metrics.burst_pressure_Pa", "Pa", 84e6, 1e9,
                  "a chamber above this is a pressure_bound event (4 x the 21 MPa supply)"));

@@ -88,6 +88,7 @@ struct StepRecord {
   std::vector<double> controller_diagnostics;
   // MuJoCo's warning counters (d->warning[i].number) after the step: a rise is an event.
   std::array<int, mjNWARNING> mujoco_warnings{};
+  std::vector<ControllerEvent> controller_events;  // raised by this step's controller sample
 };
 
 class Simulation {

@@ -26,14 +26,18 @@ std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   return 0;
 }
 
+void MetricsAccumulator::Counted(double t, const std::string& type, const std::string& detail) {
+  auto it =
+      std::find_if(counts_.begin(), counts_.end(), [&](const auto& c) { return c.first == type; });
+  if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
+  if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, detail});
+}
+
 template <class DetailFn>
 void MetricsAccumulator::Onset(bool active, bool* was_active, double t, const char* type,
                                DetailFn detail) {
   if (active && !*was_active) {
-    auto it = std::find_if(counts_.begin(), counts_.end(),
-                           [&](const auto& c) { return c.first == type; });
-    if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
-    if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, std::string(detail())});
+    Counted(t, type, std::string(detail()));
   }
   *was_active = active;
 }
@@ -54,6 +58,7 @@ void MetricsAccumulator::Add(const StepRecord& r) {
   });
   CheckPressureBounds(r);
   CheckMujocoWarnings(r);
+  for (const ControllerEvent& e : r.controller_events) Counted(r.time_s, e.type, e.detail);
   if (r.time_s < settle_s_ - 1e-12) return;
 
   const double payload = r.payload_z_m, tip = r.heave.x_m;

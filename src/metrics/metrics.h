@@ -47,15 +47,16 @@ class MetricsAccumulator {
 
   static constexpr int kMaxEventsPerType = 50;
   // Every event type, in the order summary.json's event_counts lists them.
-  static constexpr const char* kEventTypes[] = {"end_stop",       "relief",    "cavitation",
-                                                "slack_line",     "snap_load", "pressure_bound",
-                                                "mujoco_warning", "divergence"};
+  static constexpr const char* kEventTypes[] = {
+      "end_stop",       "relief",         "cavitation", "slack_line",     "snap_load",
+      "pressure_bound", "mujoco_warning", "divergence", "fault_detected", "safe_state"};
 
  private:
   // Logs an event when `active` rises; `detail()` builds its text only then, so a step with no
   // onset formats and allocates nothing.
   template <class DetailFn>
   void Onset(bool active, bool* was_active, double t, const char* type, DetailFn detail);
+  void Counted(double t, const std::string& type, const std::string& detail);
 
   void CheckPressureBounds(const StepRecord& r);
   void CheckMujocoWarnings(const StepRecord& r);

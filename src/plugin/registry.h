@@ -113,8 +113,8 @@ class PluginInstance {
   virtual int InputIndex(const std::string& input_name) const = 0;
   // (model, data at t = 0, macro step) => why the step is too coarse for this instance, or ""
   // when it is fine. Not part of upstream's mjpPlugin; the default accepts every step.
-  virtual std::string TimestepProblem(const mjModel* m, const mjData* d, double dt_s) const {
-    (void)m, (void)d, (void)dt_s;
+  virtual std::string TimestepProblem(const mjModel* /*m*/, const mjData* /*d*/,
+                                      double /*dt_s*/) const {
     return {};
   }
 };

@@ -80,6 +80,7 @@ FaultSupervisorConfig SupervisorConfig(const Scenario& s) {
   c.nominal = BuildNominal(s);
   c.ramp_s = s.Number(p + "ramp_s");
   c.stale_window_s = s.Number(p + "stale_window_s");
+  c.pressure_stale_window_s = s.Number(p + "pressure_stale_window_s");
   c.heave_residual_m = s.Number(p + "heave_residual_m");
   c.stroke_residual_m = s.Number(p + "stroke_residual_m");
   c.flow_residual_m_per_s = s.Number(p + "flow_residual_m_per_s");
@@ -125,6 +126,8 @@ void AddFaultKeys(ScenarioSchema& s) {
                "MRU faults: spool ramp to closed before the blocking valves close"));
   s.Add(Number(p + "stale_window_s", "s", d.stale_window_s, 0, 100,
                "a signal unchanged this long while it should move is stale", false));
+  s.Add(Number(p + "pressure_stale_window_s", "s", d.pressure_stale_window_s, 0, 100,
+               "a chamber pressure unchanged this long while the stroke moves is stale", false));
   s.Add(Number(p + "heave_residual_m", "m", d.heave_residual_m, 0, 100,
                "MRU heave against its integrated heave rate", false));
   s.Add(Number(p + "stroke_residual_m", "m", d.stroke_residual_m, 0, 100,

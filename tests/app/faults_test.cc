@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -76,6 +77,11 @@ struct FaultCase {
   double max_detection_s;              // after the fault's start
   double max_safe_state_s;             // after the fault's start
 };
+
+// CTest lists each case by its name, not its bytes.
+void PrintTo(const FaultCase& c, std::ostream* out) {
+  *out << c.name;
+}
 
 class FaultIsHandled : public ::testing::TestWithParam<FaultCase> {};
 

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/number_format.h"
@@ -222,7 +225,12 @@ class FaultSupervisor final : public Controller {
     if (newly != 0) {
       s[kTripped] = static_cast<double>(Bits(s[kTripped]) | newly);
       s[kRaised] = static_cast<double>(newly);
-      if (static_cast<int>(s[kMode]) == kNormal) StartResponse(newly, y.time_s, s);
+      if (static_cast<int>(s[kMode]) == kNormal) {
+        StartResponse(newly, y.time_s, s);
+      } else if (static_cast<int>(s[kMode]) == kRamping && !AllRamp(newly)) {
+        s[kMode] = kSafe;  // a fault that forbids the ramp arrived during it: close now
+        s[kSafeRaised] = 1.0;
+      }
     }
     double u = 0.0;
     switch (static_cast<int>(s[kMode])) {
@@ -295,6 +303,12 @@ class FaultSupervisor final : public Controller {
     return state.subspan(static_cast<std::size_t>(inner_size_));
   }
   static std::uint32_t Bits(double v) { return static_cast<std::uint32_t>(v); }
+
+  static bool AllRamp(std::uint32_t detectors) {
+    for (int d = 0; d < kNumDetectors; ++d)
+      if ((detectors & (1u << d)) && !RampsToSafeState(d)) return false;
+    return true;
+  }
 
   // The first trip picks the response; of several at one sample the stricter one (close at once).
   void StartResponse(std::uint32_t newly, double t_s, std::span<double> s) const {

@@ -130,6 +130,23 @@ TEST(FaultSupervisor, MruNanTripsAtOnceThenTheSpoolRampsToClosed) {
   EXPECT_EQ(h.InnerCalls(), 10000.0);
 }
 
+TEST(FaultSupervisor, AStrokeFaultDuringTheRampClosesAtOnce) {
+  Harness h;
+  const auto run = h.Run(11.0, [](Measurements& y) {
+    if (y.time_s >= 10.0 - 1e-9) y.heave_m = kNan;
+    if (y.time_s >= 10.2 - 1e-9) y.stroke_m = kNan;
+  });
+  EXPECT_NEAR(FirstEventTime(run, "safe_state"), 10.2, 1e-9);  // not 10.5: the ramp is cut
+  for (const Sample& s : run) {
+    if (s.t > 10.0 && s.t < 10.2 - 1e-9) {
+      EXPECT_NE(s.command, 0.0) << s.t;
+    }
+    if (s.t >= 10.2 - 1e-9) {
+      EXPECT_TRUE(s.blocking) << s.t;
+    }
+  }
+}
+
 TEST(FaultSupervisor, StrokeNanClosesSpoolAndBlockingValvesAtOnce) {
   Harness h;
   const auto run = h.Run(11.0, [](Measurements& y) {

@@ -46,7 +46,7 @@ FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, doub
                                bool with_pressure_valves) {
   FluidFlows f{};
   f.valve = ComputeValveFlows(p.ports_blocked ? 0.0 : EffectiveSpool(s, command, p), s.P_i_Pa,
-                             s.P_o_Pa, p.valve);
+                              s.P_o_Pa, p.valve);
   f.Q_leak_m3_per_s = p.C_ip_m3_per_s_Pa * (s.P_i_Pa - s.P_o_Pa);
   if (p.relief_enabled && with_pressure_valves) {
     f.Q_relief_i_m3_per_s =

@@ -177,7 +177,7 @@ void CylinderInstance::Reset(const mjModel*, mjData*, std::span<mjtNum> s) const
   s[kStateSubsteps] = 0.0;
   s[kStateBlocking] = 0.0;
   s[kStateStuck] = 0.0;
-  s[kStateStuckSpool] = 0.0;
+  s[kStateStuckAt] = 0.0;
 }
 
 AxialForces CylinderInstance::Forces(const mjModel* m, const mjData* d,
@@ -232,18 +232,18 @@ void CylinderInstance::Advance(const mjModel*, const mjData* d, std::span<mjtNum
   // accumulates rounding.
   if (valve_stuck_s_ >= 0.0 && s[kStateStuck] == 0.0 && t_start >= valve_stuck_s_ - 0.5 * dt_s) {
     s[kStateStuck] = 1.0;
-    s[kStateStuckSpool] = EffectiveSpool(f, s[kStateCommand], cyl_);
+    s[kStateStuckAt] = EffectiveSpool(f, s[kStateCommand], cyl_);
   }
   double command = s[kStateCommand];
   if (s[kStateStuck] != 0.0) {
     p.spool = SpoolDynamics::kNone;
-    command = s[kStateStuckSpool];
+    command = s[kStateStuckAt];
   }
   s[kStateSubsteps] = AdvanceFluid(&f, x_start, v, command, dt_s, p);
   s[kStatePi] = f.P_i_Pa;
   s[kStatePo] = f.P_o_Pa;
   if (s[kStateStuck] != 0.0) {
-    f.x_v = s[kStateStuckSpool];
+    f.x_v = s[kStateStuckAt];
     f.v_v_per_s = 0.0;
   }
   s[kStateSpool] = f.x_v;
@@ -257,7 +257,7 @@ void CylinderInstance::Signals(const mjModel* m, const mjData* d, std::span<cons
   double command = s[kStateCommand];
   if (s[kStateStuck] != 0.0) {
     p.spool = SpoolDynamics::kNone;
-    command = s[kStateStuckSpool];
+    command = s[kStateStuckAt];
   }
   FluidFlows flows{};
   FluidDerivative(Stroke(d), StrokeRate(d), fluid, command, p, &flows);

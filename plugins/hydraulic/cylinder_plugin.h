@@ -16,7 +16,7 @@ enum CylinderState : int {
   kStateSubsteps = 5,  // substeps used in the last macro step (diagnostic)
   kStateBlocking = 6,  // input: 1 closes the blocking (load-holding) valves, 0 opens them
   kStateStuck = 7,     // fault_valve_stuck_s: 1 once the spool has stuck
-  kStateStuckSpool = 8,  // the spool position it stuck at
+  kStateStuckAt = 8,   // the spool position it stuck at
   kCylinderStateSize = 9
 };
 

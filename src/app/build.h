@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "cosim/simulation.h"
-#include "plugins/hydraulic/control/nominal_model.h"
 #include "plugin/registry.h"
+#include "plugins/hydraulic/control/nominal_model.h"
 #include "scenario/scenario.h"
 
 namespace ahcsim {

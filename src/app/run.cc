@@ -317,9 +317,8 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
     events.push_back({{"time_s", e.time_s}, {"type", e.type}, {"detail", e.detail}});
   j["events"] = events;
   Json counts = Json::object();
-  for (const char* type :
-       {"end_stop", "relief", "cavitation", "slack_line", "snap_load", "divergence",
-        "fault_detected", "safe_state"})
+  for (const char* type : {"end_stop", "relief", "cavitation", "slack_line", "snap_load",
+                           "divergence", "fault_detected", "safe_state"})
     counts[type] =
         metrics.event_count(type) + (std::string(type) == "divergence" && !failure.empty());
   j["event_counts"] = counts;

@@ -23,17 +23,23 @@ std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   return 0;
 }
 
+void MetricsAccumulator::Onset(bool active, bool* was_active, double t, const char* type,
+                               const std::string& detail) {
+  if (active && !*was_active) {
+    auto it = std::find_if(counts_.begin(), counts_.end(),
+                           [&](const auto& c) { return c.first == type; });
+    if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
+    if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, detail});
+  }
+  *was_active = active;
+}
+
+// A controller event (docs/faults.md): counted and kept like an onset.
 void MetricsAccumulator::Counted(double t, const std::string& type, const std::string& detail) {
   auto it =
       std::find_if(counts_.begin(), counts_.end(), [&](const auto& c) { return c.first == type; });
   if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
   if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, detail});
-}
-
-void MetricsAccumulator::Onset(bool active, bool* was_active, double t, const char* type,
-                               const std::string& detail) {
-  if (active && !*was_active) Counted(t, type, detail);
-  *was_active = active;
 }
 
 void MetricsAccumulator::Add(const StepRecord& r) {

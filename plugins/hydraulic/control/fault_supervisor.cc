@@ -98,7 +98,10 @@ enum Slot : int {
   kAnchorEstimate,
   kAnchorTime,
   kResponseRatio,
-  kTripValue,  // kNumDetectors slots: the value each detector tripped on
+  kCommandIntegral,  // ∫u dt since the last new stroke or pressure sample
+  kSinceSample,      // time since that sample
+  kPredictedRate,    // the valve model's stroke rate at that sample
+  kTripValue,        // kNumDetectors slots: the value each detector tripped on
   kSlots = kTripValue + kNumDetectors
 };
 
@@ -353,9 +356,12 @@ class FaultSupervisor final : public Controller {
       std::uint32_t learning = 0;
       std::uint32_t* trips = elapsed_s >= c_.arming_s - kTimeSlack * dt ? &newly : &learning;
       if (ok.mru) CheckMru(y, elapsed_s, s, dt, trips);
+      // Once the blocking valves are closed the servo valve is cut off: its checks stop.
+      const bool valve_live = static_cast<int>(s[kMode]) != kSafe;
       double predicted_rate_m_per_s = 0.0;
-      if (ok.stroke && ok.pressure) predicted_rate_m_per_s = CheckValve(y, s, dt, trips);
-      if (ok.pressure) CheckSupply(y, s, dt, trips);
+      if (valve_live && ok.stroke && ok.pressure)
+        predicted_rate_m_per_s = CheckValve(y, s, dt, trips);
+      if (valve_live && ok.pressure) CheckSupply(y, s, dt, trips);
       if (ok.stroke) CheckStroke(y, predicted_rate_m_per_s, elapsed_s, s, dt, trips);
       if (ok.pressure) CheckPressureStale(y, ok.stroke, s, dt, trips);
     }
@@ -436,14 +442,25 @@ class FaultSupervisor final : public Controller {
   double CheckValve(const Measurements& y, std::span<double> s, double dt,
                     std::uint32_t* newly) const {
     const NominalModel& n = c_.nominal;
-    const double u = s[kCommand];
+    // The sensors may sample slower than the controller (zero-order hold): the model is
+    // evaluated when a new stroke or pressure sample arrives, over the time T since the last
+    // one, with the command averaged over it.
+    s[kCommandIntegral] += s[kCommand] * dt;
+    s[kSinceSample] += dt;
+    const bool new_sample = y.P_i_Pa != s[kPrevPi] || y.P_o_Pa != s[kPrevPo] ||
+                            y.stroke_m != s[kPrevStroke] ||
+                            y.stroke_rate_m_per_s != s[kPrevStrokeRate];
+    if (!new_sample) return s[kPredictedRate];
+    const double T = s[kSinceSample];
+    const double u = s[kCommandIntegral] / T;
+    s[kCommandIntegral] = s[kSinceSample] = 0.0;
     const double half = 0.5 * n.stroke_m;
     const double x = std::clamp(y.stroke_m, -half, half);
     const double V_i = n.V_i_dead_m3 + n.A_i_m2 * (half + x);
     const double V_o = n.V_o_dead_m3 + n.A_o_m2 * (half - x);
     const double P_i = 0.5 * (y.P_i_Pa + s[kPrevPi]), P_o = 0.5 * (y.P_o_Pa + s[kPrevPo]);
     const double Q_leak = n.C_ip_m3_per_s_Pa * (P_i - P_o);
-    const double dPi = (y.P_i_Pa - s[kPrevPi]) / dt, dPo = (y.P_o_Pa - s[kPrevPo]) / dt;
+    const double dPi = (y.P_i_Pa - s[kPrevPi]) / T, dPo = (y.P_o_Pa - s[kPrevPo]) / T;
     // Orifice pressure drops (design.md "Valve"): x_v >= 0 feeds i from supply and drains o to
     // tank; x_v < 0 the reverse.
     const auto drop_i = [&](double x_v) { return x_v >= 0.0 ? n.P_s_Pa - P_i : P_i - n.P_t_Pa; };
@@ -454,14 +471,15 @@ class FaultSupervisor final : public Controller {
         (n.k_v * u * SignedRoot(drop_i(u)) - Q_leak - V_i / n.beta_Pa * dPi) / n.A_i_m2;
     const double v_o =
         (n.k_v * u * SignedRoot(drop_o(u)) - Q_leak + V_o / n.beta_Pa * dPo) / n.A_o_m2;
+    s[kPredictedRate] = 0.5 * (v_i + v_o);
     const bool in_band = std::min(y.P_i_Pa, y.P_o_Pa) > c_.flow_check_min_Pa &&
                          std::max(y.P_i_Pa, y.P_o_Pa) < c_.flow_check_max_Pa;
     if (!in_band) {
       s[kAnchorTime] = -1.0;  // no comparison across a pause
-      return 0.5 * (v_i + v_o);
+      return s[kPredictedRate];
     }
 
-    const double a = dt / (c_.flow_filter_s + dt);
+    const double a = T / (c_.flow_filter_s + T);
     s[kFlowResidualI] += a * ((y.stroke_rate_m_per_s - v_i) - s[kFlowResidualI]);
     s[kFlowResidualO] += a * ((y.stroke_rate_m_per_s - v_o) - s[kFlowResidualO]);
     s[kFlowModelI] += a * (v_i - s[kFlowModelI]);
@@ -486,7 +504,7 @@ class FaultSupervisor final : public Controller {
     const double dp_i = std::max(0.0, drop_i(sign)), dp_o = std::max(0.0, drop_o(sign));
     const double x_hat = (Q_i * std::sqrt(dp_i) + Q_o * std::sqrt(dp_o)) /
                          (n.k_v * std::max(dp_i + dp_o, 0.01 * (n.P_s_Pa - n.P_t_Pa)));
-    const double a_resp = dt / (c_.response_filter_s + dt);
+    const double a_resp = T / (c_.response_filter_s + T);
     s[kSpoolCommandLow] += a_resp * (u - s[kSpoolCommandLow]);
     s[kSpoolEstimateLow] += a_resp * (x_hat - s[kSpoolEstimateLow]);
     // Since the anchor the command has moved by Δu; the spool must have moved by at least
@@ -507,7 +525,7 @@ class FaultSupervisor final : public Controller {
       s[kAnchorEstimate] = s[kSpoolEstimateLow];
       s[kAnchorTime] = y.time_s;
     }
-    return 0.5 * (v_i + v_o);
+    return s[kPredictedRate];
   }
 
   // With the spool open, both chambers drain toward tank once the supply pressure is gone.

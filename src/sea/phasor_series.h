@@ -28,11 +28,17 @@ class PhasorSeries {
   static constexpr int kMaxChannels = 6;
   static constexpr int kDefaultResyncSteps = 1000;
 
+  // The sums run in four interleaved partial sums (blocks of four components), as two SSE2
+  // halves or one AVX2 vector: the same operations in the same order, so both give the same bits
+  // (tests/sea/phasor_series_test.cc); kAuto picks AVX2 when the CPU has it.
+  enum class Kernel { kAuto, kSse2, kAvx2 };
+
   // coefficients[k·channels + c] = C_kc for component k with frequency omega[k] >= 0.
-  // 1 <= channels <= kMaxChannels, dt_s > 0, resync_steps >= 1; throws std::invalid_argument.
+  // 1 <= channels <= kMaxChannels, dt_s > 0, resync_steps >= 1, kAvx2 only on an AVX2 CPU;
+  // throws std::invalid_argument.
   PhasorSeries(std::span<const double> omega_rad_per_s,
                std::span<const std::complex<double>> coefficients, int channels, double dt_s,
-               int resync_steps = kDefaultResyncSteps);
+               int resync_steps = kDefaultResyncSteps, Kernel kernel = Kernel::kAuto);
 
   // Doubles of state; an all-zero state (mj_resetData) means "nothing cached".
   int state_size() const;
@@ -43,9 +49,10 @@ class PhasorSeries {
   void Step(std::int64_t k, std::span<double> state, double* value, double* rate, double* accel,
             double* next_rate) const;
 
+  struct Blocks;  // per block of four components (the .cc)
+
  private:
   enum Header : int { kCachedStepPlusOne = 0, kCachedRate = 1, kHeaderSize = 1 + kMaxChannels };
-  struct Blocks;  // per pair of components, in vector registers (the .cc)
   // Direct z = e^{iω t} at step k.
   void ExactPhasors(std::int64_t k, double* z) const;
   // Σ_k −ω_k Im(C_kc z_k) per channel.
@@ -54,6 +61,7 @@ class PhasorSeries {
   int channels_;
   double dt_s_;
   int resync_steps_;
+  bool avx2_ = false;
   std::shared_ptr<const Blocks> data_;
 };
 

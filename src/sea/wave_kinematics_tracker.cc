@@ -7,44 +7,202 @@
 namespace ahcsim {
 namespace {
 
-// Two components per SSE2 register (GCC/Clang vector extension): the sums over components run
-// as two interleaved partial sums added in a fixed order, so the result does not depend on the
-// compiler's choices or the instruction set.
+// GCC/Clang vector extensions: 2 doubles (SSE2, every x86-64) or 4 (AVX2).
 using V2 = double __attribute__((vector_size(16)));
+using V4 = double __attribute__((vector_size(32)));
+constexpr int kLanes = 4;  // components per block; partial sums per sum
 
-V2 Load(const double* p) {
-  V2 v;
+template <class V>
+constexpr int kWidth = static_cast<int>(sizeof(V) / sizeof(double));
+
+// Out-parameter, not a return value: a 32-byte vector returned from a function compiled
+// without AVX would change the ABI (-Wpsabi).
+template <class V>
+[[gnu::always_inline]] inline void Load(V& v, const double* p) {
   __builtin_memcpy(&v, p, sizeof v);
-  return v;
 }
-void Store(double* p, const V2& v) {
+template <class V>
+[[gnu::always_inline]] inline void Store(double* p, const V& v) {
   __builtin_memcpy(p, &v, sizeof v);
+}
+template <class V>
+[[gnu::always_inline]] inline double Total(const V (&parts)[kLanes / kWidth<V>]) {
+  double lanes[kLanes];
+  __builtin_memcpy(lanes, parts, sizeof lanes);
+  return (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+}
+
+bool CpuHasAvx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
 }
 
 }  // namespace
 
-// Per pair of components, the constants of WaveField::Term (and a·ω, a·ω²).
+// Per block of four components, the constants of WaveField::Term (and a·ω, a·ω²). The state
+// holds per block [Re P ×4, Im P ×4, E ×4].
 struct WaveKinematicsTracker::Blocks {
-  struct Block {
-    V2 amplitude_m, omega, phase, kx, ky, k, cos_heading, sin_heading, exp_minus_2kh, profile_scale,
-        a_omega, a_omega2;
+  struct alignas(32) Block {
+    double amplitude_m[kLanes], omega[kLanes], phase[kLanes], kx[kLanes], ky[kLanes], k[kLanes];
+    double cos_heading[kLanes], sin_heading[kLanes], exp_minus_2kh[kLanes];
+    double profile_scale[kLanes], a_omega[kLanes], a_omega2[kLanes];
   };
   std::vector<Block> blocks;
 };
 
-WaveKinematicsTracker::WaveKinematicsTracker(const WaveField& field, double resync_period_s)
+namespace {
+
+using Block = WaveKinematicsTracker::Blocks::Block;
+constexpr int kPerBlock = 3 * kLanes;
+
+// Both kernels run the same per-lane operations in the same order (no fused multiply-add), so
+// SSE2 and AVX2 give the same bits; V2 processes a block as two halves.
+
+// Rotates every P by δθ = ω δt − (k_x δx + k_y δy) with Taylor cos and sin (first omitted terms
+// d^10/10!, d^9/9! < 6e-18 for |d| <= kMaxIncrement) and returns η = Σ a Re P.
+template <class V>
+[[gnu::always_inline]] inline double RotateKernel(const Block* blocks, std::size_t n, double* p,
+                                                  double dt, double dx, double dy) {
+  constexpr int kParts = kLanes / kWidth<V>;
+  V eta[kParts] = {};
+  for (std::size_t b = 0; b < n; ++b, p += kPerBlock) {
+    for (int part = 0; part < kParts; ++part) {
+      const int o = part * kWidth<V>;
+      V w, kx, ky, amp, re, im;
+      Load(w, blocks[b].omega + o);
+      Load(kx, blocks[b].kx + o);
+      Load(ky, blocks[b].ky + o);
+      Load(amp, blocks[b].amplitude_m + o);
+      Load(re, p + o);
+      Load(im, p + kLanes + o);
+      const V d = w * dt - (kx * dx + ky * dy);
+      const V d2 = d * d;
+      const V s = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0))));
+      const V c =
+          1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40320.0))));
+      const V re_new = re * c - im * s;
+      Store(p + o, re_new);
+      Store(p + kLanes + o, re * s + im * c);
+      eta[part] += amp * re_new;
+    }
+  }
+  return Total<V>(eta);
+}
+
+// E ← E·e^{k δz}, Taylor to (k δz)^8 (first omitted term below 6e-18).
+template <class V>
+[[gnu::always_inline]] inline void DepthKernel(const Block* blocks, std::size_t n, double* p,
+                                               double dz) {
+  constexpr int kParts = kLanes / kWidth<V>;
+  for (std::size_t b = 0; b < n; ++b, p += kPerBlock) {
+    for (int part = 0; part < kParts; ++part) {
+      const int o = part * kWidth<V>;
+      V k, e_up;
+      Load(k, blocks[b].k + o);
+      Load(e_up, p + 2 * kLanes + o);
+      const V y = k * dz;
+      const V e =
+          1.0 +
+          y * (1.0 +
+               y * (1.0 / 2.0 +
+                    y * (1.0 / 6.0 +
+                         y * (1.0 / 24.0 +
+                              y * (1.0 / 120.0 + y * (1.0 / 720.0 + y * (1.0 / 5040.0 +
+                                                                         y * (1.0 / 40320.0))))))));
+      Store(p + 2 * kLanes + o, e_up * e);
+    }
+  }
+}
+
+// The per-component terms of WaveField::Kinematics with cos θ, sin θ = Re P, Im P and
+// e^{k z} = E; out = (u_x, u_y, u_z, a_x, a_y, a_z).
+template <class V>
+[[gnu::always_inline]] inline void KinematicsKernel(const Block* blocks, std::size_t n,
+                                                    const double* p, bool deep, double* out) {
+  constexpr int kParts = kLanes / kWidth<V>;
+  V ux[kParts] = {}, uy[kParts] = {}, uz[kParts] = {}, ax[kParts] = {}, ay[kParts] = {},
+    az[kParts] = {};
+  for (std::size_t b = 0; b < n; ++b, p += kPerBlock) {
+    const Block& k = blocks[b];
+    for (int part = 0; part < kParts; ++part) {
+      const int o = part * kWidth<V>;
+      V re, im, e_up, scale, a_omega, a_omega2, ch, sh;
+      Load(re, p + o);
+      Load(im, p + kLanes + o);
+      Load(e_up, p + 2 * kLanes + o);
+      Load(scale, k.profile_scale + o);
+      Load(a_omega, k.a_omega + o);
+      Load(a_omega2, k.a_omega2 + o);
+      Load(ch, k.cos_heading + o);
+      Load(sh, k.sin_heading + o);
+      V e_down = e_up * 0.0;
+      if (!deep) {
+        V e2kh;
+        Load(e2kh, k.exp_minus_2kh + o);
+        e_down = e2kh > 0.0 ? e2kh / e_up : e_down;
+      }
+      const V profile_c = (e_up + e_down) * scale;  // cosh k(z+h) / sinh kh
+      const V profile_s = (e_up - e_down) * scale;  // sinh k(z+h) / sinh kh
+      const V u_h = a_omega * profile_c * re;
+      const V du_h = -(a_omega2 * profile_c * im);
+      ux[part] += u_h * ch;
+      uy[part] += u_h * sh;
+      uz[part] -= a_omega * profile_s * im;
+      ax[part] += du_h * ch;
+      ay[part] += du_h * sh;
+      az[part] -= a_omega2 * profile_s * re;
+    }
+  }
+  out[0] = Total<V>(ux);
+  out[1] = Total<V>(uy);
+  out[2] = Total<V>(uz);
+  out[3] = Total<V>(ax);
+  out[4] = Total<V>(ay);
+  out[5] = Total<V>(az);
+}
+
+double RotateSse2(const Block* b, std::size_t n, double* p, double dt, double dx, double dy) {
+  return RotateKernel<V2>(b, n, p, dt, dx, dy);
+}
+void DepthSse2(const Block* b, std::size_t n, double* p, double dz) {
+  DepthKernel<V2>(b, n, p, dz);
+}
+void KinematicsSse2(const Block* b, std::size_t n, const double* p, bool deep, double* out) {
+  KinematicsKernel<V2>(b, n, p, deep, out);
+}
+__attribute__((target("avx2"))) double RotateAvx2(const Block* b, std::size_t n, double* p,
+                                                  double dt, double dx, double dy) {
+  return RotateKernel<V4>(b, n, p, dt, dx, dy);
+}
+__attribute__((target("avx2"))) void DepthAvx2(const Block* b, std::size_t n, double* p,
+                                               double dz) {
+  DepthKernel<V4>(b, n, p, dz);
+}
+__attribute__((target("avx2"))) void KinematicsAvx2(const Block* b, std::size_t n, const double* p,
+                                                    bool deep, double* out) {
+  KinematicsKernel<V4>(b, n, p, deep, out);
+}
+
+}  // namespace
+
+WaveKinematicsTracker::WaveKinematicsTracker(const WaveField& field, double resync_period_s,
+                                             Kernel kernel)
     : depth_m_(field.depth_m()),
       above_mean_level_(field.above_mean_level()),
       resync_period_s_(resync_period_s) {
   if (!(resync_period_s > 0.0) || !std::isfinite(resync_period_s))
     throw std::invalid_argument("WaveKinematicsTracker: resync_period_s must lie in (0, inf)");
+  const bool avx2 = CpuHasAvx2();
+  if (kernel == Kernel::kAvx2 && !avx2)
+    throw std::invalid_argument("WaveKinematicsTracker: this CPU has no AVX2");
+  avx2_ = kernel == Kernel::kAvx2 || (kernel == Kernel::kAuto && avx2);
   const auto terms = field.terms();
   auto data = std::make_shared<Blocks>();
-  data->blocks.assign((terms.size() + 1) / 2, Blocks::Block{});  // padding: a = 0, k = 0
+  data->blocks.assign((terms.size() + kLanes - 1) / kLanes, Blocks::Block{});  // padding: a = 0
   for (std::size_t i = 0; i < terms.size(); ++i) {
     const WaveField::Term& t = terms[i];
-    Blocks::Block& b = data->blocks[i / 2];
-    const int l = static_cast<int>(i % 2);
+    Blocks::Block& b = data->blocks[i / kLanes];
+    const std::size_t l = i % kLanes;
     b.amplitude_m[l] = t.amplitude_m;
     b.omega[l] = t.omega_rad_per_s;
     b.phase[l] = t.phase_rad;
@@ -72,38 +230,27 @@ double WaveKinematicsTracker::Elevation_m(double x_m, double y_m, double t_s,
                                           std::span<double> state) const {
   if (state.size() != static_cast<std::size_t>(state_size()))
     throw std::invalid_argument("WaveKinematicsTracker: state has the wrong size");
-  double* p = state.data() + kHeaderSize;  // per block: [Re P ×2, Im P ×2, E ×2]
+  double* p = state.data() + kHeaderSize;
+  const auto& blocks = data_->blocks;
   const double epoch = std::floor(t_s / resync_period_s_);
   const double dt = t_s - state[kTime], dx = x_m - state[kX], dy = y_m - state[kY];
   // |δθ_k| <= ω_max |δt| + k_max (|δx| + |δy|), since |k_x|, |k_y| <= k.
   const double bound = omega_max_ * std::abs(dt) + k_max_ * (std::abs(dx) + std::abs(dy));
-  V2 eta = {0.0, 0.0};
+  double eta = 0;
   if (state[kValid] == 1.0 && state[kEpoch] == epoch && bound <= kMaxIncrement) {
-    for (const Blocks::Block& b : data_->blocks) {
-      // θ(x, y, t) − θ(x₀, y₀, t₀) = ω δt − (k_x δx + k_y δy); cos, sin by Taylor polynomials
-      // (first omitted terms d^10/10!, d^9/9! < 6e-18 for |d| <= kMaxIncrement).
-      const V2 d = b.omega * dt - (b.kx * dx + b.ky * dy);
-      const V2 d2 = d * d;
-      const V2 s = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0))));
-      const V2 c =
-          1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40320.0))));
-      const V2 re = Load(p), im = Load(p + 2);
-      const V2 re_new = re * c - im * s;
-      Store(p, re_new);
-      Store(p + 2, re * s + im * c);
-      eta += b.amplitude_m * re_new;
-      p += kPerBlock;
-    }
+    eta = (avx2_ ? RotateAvx2 : RotateSse2)(blocks.data(), blocks.size(), p, dt, dx, dy);
   } else {
-    for (const Blocks::Block& b : data_->blocks) {
-      for (int l = 0; l < 2; ++l) {
+    double lanes[kLanes] = {};
+    for (const Blocks::Block& b : blocks) {
+      for (int l = 0; l < kLanes; ++l) {
         const double theta = b.omega[l] * t_s - (b.kx[l] * x_m + b.ky[l] * y_m) + b.phase[l];
         p[l] = std::cos(theta);
-        p[2 + l] = std::sin(theta);
+        p[kLanes + l] = std::sin(theta);
+        lanes[l] += b.amplitude_m[l] * p[l];
       }
-      eta += b.amplitude_m * Load(p);
       p += kPerBlock;
     }
+    eta = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
     state[kValid] = 1.0;
     state[kEpoch] = epoch;
     state[kDepthValid] = 0.0;  // the depth factors resync with the phasors
@@ -111,8 +258,8 @@ double WaveKinematicsTracker::Elevation_m(double x_m, double y_m, double t_s,
   state[kTime] = t_s;
   state[kX] = x_m;
   state[kY] = y_m;
-  state[kEta] = eta[0] + eta[1];
-  return state[kEta];
+  state[kEta] = eta;
+  return eta;
 }
 
 // As WaveField::Kinematics: Wheeler stretching or the constant rule above z = 0, then the clamp.
@@ -129,64 +276,33 @@ double WaveKinematicsTracker::EvaluationDepth_m(double z_m, double eta_m) const 
   return std::clamp(z_eval_m, -depth_m_, 0.0);
 }
 
-// (z, phasors at (x, y, t)) => (u, ∂u/∂t, η): the per-component terms of WaveField::Kinematics
-// with cos θ, sin θ = Re P, Im P and e^{k z} = E.
+// (z, phasors at (x, y, t)) => (u, ∂u/∂t, η) at the evaluation depth.
 WaveKinematics WaveKinematicsTracker::Kinematics(double z_m, std::span<double> state) const {
   if (state.size() != static_cast<std::size_t>(state_size()) || state[kValid] != 1.0)
     throw std::invalid_argument("WaveKinematicsTracker: Kinematics before Elevation_m");
   double* p = state.data() + kHeaderSize;
+  const auto& blocks = data_->blocks;
   const double z_eval_m = EvaluationDepth_m(z_m, state[kEta]);
   const double dz = z_eval_m - state[kDepth];
   if (state[kDepthValid] == 1.0 && k_max_ * std::abs(dz) <= kMaxIncrement) {
-    for (const Blocks::Block& b : data_->blocks) {
-      // e^{k δz} by Taylor to (k δz)^8; the first omitted term is below 6e-18.
-      const V2 y = b.k * dz;
-      const V2 e =
-          1.0 +
-          y * (1.0 +
-               y * (1.0 / 2.0 +
-                    y * (1.0 / 6.0 +
-                         y * (1.0 / 24.0 +
-                              y * (1.0 / 120.0 + y * (1.0 / 720.0 + y * (1.0 / 5040.0 +
-                                                                         y * (1.0 / 40320.0))))))));
-      Store(p + 4, Load(p + 4) * e);
-      p += kPerBlock;
-    }
+    (avx2_ ? DepthAvx2 : DepthSse2)(blocks.data(), blocks.size(), p, dz);
   } else {
-    for (const Blocks::Block& b : data_->blocks) {
-      for (int l = 0; l < 2; ++l) p[4 + l] = std::exp(b.k[l] * z_eval_m);
-      p += kPerBlock;
+    double* q = p;
+    for (const Blocks::Block& b : blocks) {
+      for (int l = 0; l < kLanes; ++l) q[2 * kLanes + l] = std::exp(b.k[l] * z_eval_m);
+      q += kPerBlock;
     }
     state[kDepthValid] = 1.0;
   }
   state[kDepth] = z_eval_m;
-
-  const bool deep = std::isinf(depth_m_);
-  V2 ux = {}, uy = {}, uz = {}, ax = {}, ay = {}, az = {};
-  p = state.data() + kHeaderSize;
-  for (const Blocks::Block& b : data_->blocks) {
-    const V2 re = Load(p), im = Load(p + 2), e_up = Load(p + 4);
-    V2 e_down = {0.0, 0.0};
-    if (!deep) e_down = b.exp_minus_2kh > 0.0 ? b.exp_minus_2kh / e_up : e_down;
-    const V2 profile_c = (e_up + e_down) * b.profile_scale;  // cosh k(z+h) / sinh kh
-    const V2 profile_s = (e_up - e_down) * b.profile_scale;  // sinh k(z+h) / sinh kh
-    const V2 u_h = b.a_omega * profile_c * re;
-    const V2 du_h = -(b.a_omega2 * profile_c * im);
-    ux += u_h * b.cos_heading;
-    uy += u_h * b.sin_heading;
-    uz -= b.a_omega * profile_s * im;
-    ax += du_h * b.cos_heading;
-    ay += du_h * b.sin_heading;
-    az -= b.a_omega2 * profile_s * re;
-    p += kPerBlock;
-  }
+  double sums[6];
+  (avx2_ ? KinematicsAvx2 : KinematicsSse2)(blocks.data(), blocks.size(), p, std::isinf(depth_m_),
+                                            sums);
   WaveKinematics out{};
-  out.velocity_m_per_s[0] = ux[0] + ux[1];
-  out.velocity_m_per_s[1] = uy[0] + uy[1];
-  out.velocity_m_per_s[2] = uz[0] + uz[1];
-  out.acceleration_m_per_s2[0] = ax[0] + ax[1];
-  out.acceleration_m_per_s2[1] = ay[0] + ay[1];
-  out.acceleration_m_per_s2[2] = az[0] + az[1];
+  for (int i = 0; i < 3; ++i) {
+    out.velocity_m_per_s[i] = sums[i];
+    out.acceleration_m_per_s2[i] = sums[3 + i];
+  }
   out.elevation_m = state[kEta];
   return out;
 }

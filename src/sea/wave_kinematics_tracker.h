@@ -29,8 +29,15 @@ class WaveKinematicsTracker {
  public:
   static constexpr double kMaxIncrement = 0.05;  // rad for δθ, and k·δz
 
-  // Copies what it needs from `field` (which need not outlive it). resync_period_s > 0.
-  explicit WaveKinematicsTracker(const WaveField& field, double resync_period_s = 1.0);
+  // The sums run in four interleaved partial sums (blocks of four components), as two SSE2
+  // halves or one AVX2 vector: the same operations in the same order, so both give the same
+  // bits; kAuto picks AVX2 when the CPU has it.
+  enum class Kernel { kAuto, kSse2, kAvx2 };
+
+  // Copies what it needs from `field` (which need not outlive it). resync_period_s > 0; kAvx2
+  // only on an AVX2 CPU.
+  explicit WaveKinematicsTracker(const WaveField& field, double resync_period_s = 1.0,
+                                 Kernel kernel = Kernel::kAuto);
 
   // Doubles of state; an all-zero state (mj_resetData) means "no previous query".
   int state_size() const;
@@ -43,10 +50,10 @@ class WaveKinematicsTracker {
   // seabed clamp; the state's depth factors move to the evaluation depth.
   WaveKinematics Kinematics(double z_m, std::span<double> state) const;
 
+  struct Blocks;  // per block of four components (the .cc)
+
  private:
   enum Header : int { kValid, kTime, kX, kY, kDepth, kEta, kEpoch, kDepthValid, kHeaderSize };
-  static constexpr int kPerBlock = 6;  // per pair of components: Re P, Im P, E (two each)
-  struct Blocks;                       // per pair of components, in vector registers (the .cc)
   double EvaluationDepth_m(double z_m, double eta_m) const;
 
   std::shared_ptr<const Blocks> data_;
@@ -54,6 +61,7 @@ class WaveKinematicsTracker {
   double depth_m_;
   AboveMeanLevel above_mean_level_;
   double resync_period_s_;
+  bool avx2_ = false;
 };
 
 }  // namespace ahcsim

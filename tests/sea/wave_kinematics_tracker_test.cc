@@ -140,6 +140,30 @@ TEST(WaveKinematicsTracker, DeterministicAndCopyable) {
   EXPECT_EQ(a, copy);
 }
 
+// Same queries through the SSE2 and the AVX2 kernel: the same bits (the same per-lane
+// operations in the same order).
+TEST(WaveKinematicsTracker, Sse2AndAvx2KernelsAgreeBitForBit) {
+  __builtin_cpu_init();
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this CPU";
+  WaveFieldOptions options;
+  options.depth_m = 70.0;  // finite depth: the e^{−k(z+2h)} branch too
+  const WaveField field(SeaState4(37), 0.4, options);
+  const WaveKinematicsTracker sse2(field, 0.25, WaveKinematicsTracker::Kernel::kSse2);
+  const WaveKinematicsTracker avx2(field, 0.25, WaveKinematicsTracker::Kernel::kAvx2);
+  std::vector<double> a(static_cast<std::size_t>(sse2.state_size()), 0.0), b = a;
+  for (int k = 0; k < 700; ++k) {
+    const double t = k * kDt;
+    const Point p = PathAt(t, true);
+    EXPECT_EQ(sse2.Elevation_m(p.x, p.y, t, a), avx2.Elevation_m(p.x, p.y, t, b));
+    const WaveKinematics wa = sse2.Kinematics(p.z, a), wb = avx2.Kinematics(p.z, b);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(wa.velocity_m_per_s[i], wb.velocity_m_per_s[i]);
+      EXPECT_EQ(wa.acceleration_m_per_s2[i], wb.acceleration_m_per_s2[i]);
+    }
+  }
+  EXPECT_EQ(a, b);
+}
+
 TEST(WaveKinematicsTracker, RefusesMisuse) {
   const WaveField field(SeaState4(8), 0.0);
   EXPECT_THROW(WaveKinematicsTracker(field, 0.0), std::invalid_argument);

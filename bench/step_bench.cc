@@ -24,8 +24,10 @@
 //
 // BM_Run/<scenario>: `ahcsim run` in-process (RunScenarioCommand, headless, default outputs:
 // CSV at output.rate_hz, summary, plots) into a temporary folder. Counters: realtime_x, the
-// summary's realtime_factor (the step loop with CSV, metrics and plot sampling), and e2e_x,
-// simulated time over the whole command's wall time (model load and plot files included).
+// summary's realtime_factor (the step loop with CSV, metrics and plot sampling, wall time), e2e_x,
+// simulated time over the whole command's wall time (model load and plot files included), and
+// cpu_x, the same over the CPU time of all the process's threads during the command (what the
+// command costs a shared machine).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -50,6 +52,13 @@ namespace {
 
 using namespace ahcsim;
 using Clock = std::chrono::steady_clock;
+
+// CPU time of the whole process (every thread: CSV worker, encoder, llvmpipe for the plots).
+double ProcessSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // CPU time of the calling thread: on a shared machine other jobs stretch the wall time of a batch
 // (descheduling) but hardly its CPU time. The stages are single-threaded.
@@ -292,11 +301,13 @@ void BM_Run(benchmark::State& state) {
   RunOptions options;
   options.output_dir = dir.string();
   options.quiet = true;
-  double loop_x = 0, e2e_wall_s = 0, sim_s = 0;
+  double loop_x = 0, e2e_wall_s = 0, e2e_cpu_s = 0, sim_s = 0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
+    const double cpu0 = ProcessSeconds();
     const int status = RunScenarioCommand(scenario, options);
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    e2e_cpu_s += ProcessSeconds() - cpu0;
     if (status != 0) {
       state.SkipWithError("ahcsim run failed");
       break;
@@ -312,6 +323,7 @@ void BM_Run(benchmark::State& state) {
   const auto n = static_cast<double>(state.iterations());
   state.counters["realtime_x"] = loop_x / n;
   state.counters["e2e_x"] = sim_s / e2e_wall_s;
+  state.counters["cpu_x"] = sim_s / e2e_cpu_s;
   state.SetLabel(c.label);
 }
 

@@ -15,7 +15,12 @@ MetricsAccumulator::MetricsAccumulator(const Simulation& sim, double settle_s, d
       sig_relief_(sim.signal_index("Q_relief_m3_per_s")),
       sig_anticav_(sim.signal_index("Q_anticav_m3_per_s")),
       sig_end_stop_(sim.signal_index("F_end_stop_N")),
-      sig_x_p_(sim.signal_index("x_p_m")) {}
+      sig_x_p_(sim.signal_index("x_p_m")) {
+  // Room for every event type's first kMaxEventsPerType: an onset in the step loop allocates at
+  // most its detail text.
+  counts_.reserve(8);
+  events_.reserve(8 * kMaxEventsPerType);
+}
 
 std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   for (const auto& [t, n] : counts_)

@@ -32,6 +32,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -258,7 +259,8 @@ void BM_StepCost(benchmark::State& state) {
   k["bare_us"] = per_step_us(bare);
   k["bare_mjcf_us"] = per_step_us(bare_as_written);
   k["prescribed_us"] = per_step_us(prescribed);
-  if (runner.crane()) k["coupled_us"] = per_step_us(coupled);
+  // Every run of a benchmark must carry the same counters (CSV reporter): NaN for the 1-DOF.
+  k["coupled_us"] = runner.crane() ? per_step_us(coupled) : std::nan("");
   k["cosim_us"] = per_step_us(cosim);
   k["record_us"] = per_step_us(record);
   k["bare_x"] = realtime(bare);
@@ -275,7 +277,7 @@ BENCHMARK(BM_StepCost)
     ->ArgName("model")
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+    ->MinTime(1.0);  // of cosim batches; the five stages together take about five times that
 
 struct RunCase {
   const char* label;

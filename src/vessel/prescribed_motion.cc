@@ -20,28 +20,35 @@ PrescribedVessel::PrescribedVessel(const mjModel* m, const std::vector<std::stri
   }
   leading_ = true;
   for (int i = 0; i < n_; ++i) leading_ = leading_ && dof_[i] == i;
+  // The leading block's structure, read once: ancestors (parent first) and factor addresses.
+  for (int i = 0; leading_ && i < n_; ++i) {
+    simple_[i] = m->dof_simplenum[i] != 0;
+    madr_[i] = m->dof_Madr[i];
+    for (int j = m->dof_parentid[i]; j >= 0; j = m->dof_parentid[j])
+      ancestors_[i][ancestor_count_[i]++] = j;
+  }
 }
 
 // mj_solveLD (MuJoCo 2.2.2, engine_core_smooth.c) on e_c for c < n, restricted to DOFs < n:
 // x ← L⁻ᵀx (only ancestors of nonzero entries change), x ← D⁻¹x, x ← L⁻¹x (row i reads its
 // ancestors only). A DOF's ancestors have smaller indices, so DOFs ≥ n never enter.
-void PrescribedVessel::LeadingInverseBlock(const mjModel* m, const mjData* d,
+void PrescribedVessel::LeadingInverseBlock(const mjData* d,
                                            double out[kMaxJoints][kMaxJoints + 1]) const {
   for (int c = 0; c < n_; ++c) {
     double x[kMaxJoints] = {};
     x[c] = 1.0;
-    for (int i = n_ - 1; i >= 0; --i) {
+    for (int i = c; i >= 0; --i) {  // entries above c stay 0: only ancestors change
       const double tmp = x[i];
-      if (m->dof_simplenum[i] || tmp == 0.0) continue;
-      int adr = m->dof_Madr[i] + 1;
-      for (int j = m->dof_parentid[i]; j >= 0; j = m->dof_parentid[j]) x[j] -= d->qLD[adr++] * tmp;
+      if (simple_[i] || tmp == 0.0) continue;
+      const double* l = d->qLD + madr_[i] + 1;
+      for (int a = 0; a < ancestor_count_[i]; ++a) x[ancestors_[i][a]] -= l[a] * tmp;
     }
     for (int i = 0; i < n_; ++i) x[i] *= d->qLDiagInv[i];
     for (int i = 0; i < n_; ++i) {
-      if (m->dof_simplenum[i]) continue;
-      int adr = m->dof_Madr[i] + 1;
+      if (simple_[i]) continue;
+      const double* l = d->qLD + madr_[i] + 1;
       double tmp = x[i];
-      for (int j = m->dof_parentid[i]; j >= 0; j = m->dof_parentid[j]) tmp -= d->qLD[adr++] * x[j];
+      for (int a = 0; a < ancestor_count_[i]; ++a) tmp -= l[a] * x[ancestors_[i][a]];
       x[i] = tmp;
     }
     for (int i = 0; i < n_; ++i) out[i][c] = x[i];
@@ -70,7 +77,7 @@ void PrescribedVessel::ApplyComputedTorque(const mjModel* m, mjData* d,
   // A = (M⁻¹)_vv (n×n), b = a − (M⁻¹ f)_v.
   double A[kMaxJoints][kMaxJoints + 1];
   if (leading_) {
-    LeadingInverseBlock(m, d, A);
+    LeadingInverseBlock(d, A);
   } else {
     for (int j = 0; j < n_; ++j) {
       for (int i = 0; i < nv; ++i) e[i] = i == dof_[j] ? 1.0 : 0.0;

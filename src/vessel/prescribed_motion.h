@@ -30,11 +30,14 @@ class PrescribedVessel {
   // (M⁻¹)_vv from the factor qLD when the vessel DOFs are the model's leading DOFs 0..n−1 (the
   // root chain): then mj_solveM on a unit vector e_c touches only the leading block up to its
   // leading entries, and this repeats exactly those operations (same bits, ~nv/n times less).
-  void LeadingInverseBlock(const mjModel* m, const mjData* d,
-                           double out[kMaxJoints][kMaxJoints + 1]) const;
+  void LeadingInverseBlock(const mjData* d, double out[kMaxJoints][kMaxJoints + 1]) const;
 
   int n_ = 0;
   bool leading_ = false;  // dof_[i] == i for every i
+  // For the leading block: per DOF whether it is simple, its qLD address and its ancestors.
+  std::array<bool, kMaxJoints> simple_{};
+  std::array<int, kMaxJoints> madr_{}, ancestor_count_{};
+  std::array<std::array<int, kMaxJoints>, kMaxJoints> ancestors_{};
   std::array<int, kMaxJoints> qpos_adr_{}, dof_{};
 };
 

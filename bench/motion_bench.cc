@@ -19,8 +19,8 @@ using namespace ahcsim;
 constexpr double kDt = 1e-3;
 
 const SimulationConfig& CraneConfig() {
-  static const SimulationConfig config = BuildSimulationConfig(LoadScenarioFile(
-      std::string(AHCSIM_SOURCE_DIR) + "/scenarios/crane_sea_state4.toml", {}));
+  static const SimulationConfig config = BuildSimulationConfig(
+      LoadScenarioFile(std::string(AHCSIM_SOURCE_DIR) + "/scenarios/crane_sea_state4.toml", {}));
   return config;
 }
 

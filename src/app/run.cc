@@ -291,7 +291,7 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
     return 4;
   }
   video.reset();  // releases the GL context before the plots make theirs
-  csv.Commit();    // waits for the CSV worker's last rows: part of the run's wall time
+  csv.Commit();   // waits for the CSV worker's last rows: part of the run's wall time
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 

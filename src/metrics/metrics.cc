@@ -18,7 +18,12 @@ MetricsAccumulator::MetricsAccumulator(const Simulation& sim, double settle_s, d
       sig_anticav_(sim.signal_index("Q_anticav_m3_per_s")),
       sig_end_stop_(sim.signal_index("F_end_stop_N")),
       sig_x_p_(sim.signal_index("x_p_m")),
-      sig_v_p_(sim.signal_index("v_p_m_per_s")) {}
+      sig_v_p_(sim.signal_index("v_p_m_per_s")) {
+  // Room for every event type's first kMaxEventsPerType: an onset in the step loop allocates at
+  // most its detail text.
+  counts_.reserve(std::size(kEventTypes));
+  events_.reserve(std::size(kEventTypes) * kMaxEventsPerType);
+}
 
 std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   for (const auto& [t, n] : counts_)

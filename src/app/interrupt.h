@@ -1,4 +1,5 @@
-// SIGINT and SIGTERM during `ahcsim run` (docs/robustness.md "Interrupting a run").
+// SIGINT and SIGTERM during `ahcsim run` and `ahcsim sweep` (docs/robustness.md "Interrupting a
+// run"; a sweep stops starting cases, keeps the finished ones and exits the same way).
 //  - The first signal only sets a flag: the step loop finishes the current step, then the run
 //    flushes the CSV, finalises the MP4 and writes summary.json with "interrupted": true and
 //    "complete": false, and exits with status 128 + signal (130 for SIGINT, 143 for SIGTERM).
@@ -9,11 +10,17 @@
 // Signals are process-wide: the flag is the one piece of global state of a run.
 #pragma once
 
+#include <atomic>
+
 namespace ahcsim {
 
 // Blocks SIGINT and SIGTERM and starts the thread that takes them. Call before any other thread
-// is started (threads inherit the blocked mask); idempotent.
+// is started (threads inherit the blocked mask); idempotent. A signal the process was started
+// with ignored (SIGINT for a background job of a non-interactive shell) stays ignored.
 void InstallInterruptHandlers();
+
+// The flag behind InterruptRequested(), for loops that poll a stop flag (the sweep runner).
+const std::atomic<bool>* InterruptFlag();
 
 // True once a first SIGINT or SIGTERM has arrived.
 bool InterruptRequested();

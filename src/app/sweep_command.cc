@@ -3,12 +3,12 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <thread>
 
+#include "app/interrupt.h"
 #include "app/operability_plot.h"
 #include "app/scenario_schema.h"
 #include "app/sweep_case.h"
@@ -27,28 +27,6 @@ namespace ahcsim {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Set by SIGINT; the only process-wide state of a sweep (a signal handler can reach no other).
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void OnSigint(int) {
-  g_interrupted.store(true);
-}
-
-class SigintGuard {
- public:
-  // A process started with SIGINT ignored (a background job) keeps ignoring it.
-  SigintGuard() {
-    previous_ = std::signal(SIGINT, OnSigint);
-    if (previous_ == SIG_IGN) std::signal(SIGINT, SIG_IGN);
-  }
-  ~SigintGuard() { std::signal(SIGINT, previous_); }
-  SigintGuard(const SigintGuard&) = delete;
-  SigintGuard& operator=(const SigintGuard&) = delete;
-
- private:
-  void (*previous_)(int);
-};
 
 SeaAxes SeaOf(const Scenario& s) {
   SeaAxes sea;
@@ -221,17 +199,17 @@ int SweepCommand(const SweepCommandOptions& options) {
                        ? options.jobs
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ProgressBar bar(!options.quiet && isatty(STDERR_FILENO));
-  g_interrupted.store(false);
-  const SigintGuard sigint;
+  InstallInterruptHandlers();  // SIGINT/SIGTERM (scancel): no new case starts, finished ones stay
+  const std::atomic<bool>* interrupted = InterruptFlag();
   RunnerOptions runner;
   runner.jobs = jobs;
-  runner.stop = &g_interrupted;
+  runner.stop = interrupted;
   runner.on_progress = [&bar](const SweepProgress& p) { bar.Update(p); };
   const auto run_case = [&](std::size_t index) {
     const ManifestCase& c = m.cases[index];
     const std::string ts =
         m.timeseries ? CasesDir(dir) + "/" + c.id + "/timeseries.csv" : std::string();
-    std::optional<CaseResult> r = RunSweepCase(scenarios[index], ts, &g_interrupted);
+    std::optional<CaseResult> r = RunSweepCase(scenarios[index], ts, interrupted);
     if (!r) return false;  // interrupted: nothing recorded
     r->index = index;
     r->id = c.id;
@@ -249,12 +227,13 @@ int SweepCommand(const SweepCommandOptions& options) {
   }
   bar.Finish();
   const int status = FinishTables(
-      dir, m, options.quiet || g_interrupted.load(),
+      dir, m, options.quiet || interrupted->load(),
       std::to_string(done.done) + " run now, " + std::to_string(skipped) + " done before");
-  if (g_interrupted.load()) {
-    std::cerr << "ahcsim: " << m.name << ": interrupted; finished cases are kept in " << dir
+  if (interrupted->load()) {
+    std::cerr << "ahcsim: " << m.name << ": interrupted by " << InterruptSignalName()
+              << "; finished cases are kept in " << dir
               << "/cases, run the same command again to resume\n";
-    return 130;
+    return InterruptExitStatus();
   }
   return status;
 }

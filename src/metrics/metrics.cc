@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <string_view>
 
 namespace ahcsim {
 
@@ -31,11 +33,26 @@ std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   return 0;
 }
 
-void MetricsAccumulator::Counted(double t, const std::string& type, const std::string& detail) {
+namespace {
+
+// An event's text in one allocation (tests/cosim/step_allocation_test.cc allows one per logged
+// event): the parts are short-string temporaries or literals.
+std::string Joined(std::initializer_list<std::string_view> parts) {
+  std::size_t size = 0;
+  for (const std::string_view p : parts) size += p.size();
+  std::string text;
+  text.reserve(size);
+  for (const std::string_view p : parts) text += p;
+  return text;
+}
+
+}  // namespace
+
+void MetricsAccumulator::Counted(double t, const std::string& type, std::string detail) {
   auto it =
       std::find_if(counts_.begin(), counts_.end(), [&](const auto& c) { return c.first == type; });
   if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
-  if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, detail});
+  if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, std::move(detail)});
 }
 
 template <class DetailFn>
@@ -51,15 +68,16 @@ void MetricsAccumulator::Add(const StepRecord& r) {
   const auto& s = r.plugin_signals;
   const auto text = [](const char* fixed) { return [fixed] { return fixed; }; };
   Onset(s[sig_end_stop_] != 0.0, &in_end_stop_, r.time_s, "end_stop", [&s, this] {
-    return std::string(s[sig_x_p_] > 0 ? "extended stop" : "retracted stop") + " hit at " +
-           FormatNumber(std::abs(s[sig_v_p_])) + " m/s";
+    return Joined({s[sig_x_p_] > 0 ? "extended stop" : "retracted stop", " hit at ",
+                   FormatNumber(std::abs(s[sig_v_p_])), " m/s"});
   });
   Onset(s[sig_relief_] > 0.0, &in_relief_, r.time_s, "relief", text("relief valve opened"));
   Onset(s[sig_anticav_] > 0.0, &in_cavitation_, r.time_s, "cavitation",
         text("chamber below makeup pressure; anti-cavitation valve opened"));
   Onset(r.line.slack, &in_slack_, r.time_s, "slack_line", text("hoist line went slack"));
   Onset(r.line.snap, &in_snap_, r.time_s, "snap_load", [&r] {
-    return "line tension " + FormatNumber(r.line.max_tension_N) + " N above the snap threshold";
+    return Joined(
+        {"line tension ", FormatNumber(r.line.max_tension_N), " N above the snap threshold"});
   });
   CheckPressureBounds(r);
   CheckMujocoWarnings(r);

@@ -155,12 +155,11 @@ TEST(SweepCli, ShardsMergedGiveTheUnshardedTable) {
   EXPECT_EQ(CaseFiles(merged).size(), 8u);
 }
 
-TEST(SweepCli, KilledSweepRestartedFinishesWithTheSameTable) {
-  const fs::path reference = FreshDir("kill_ref"), dir = FreshDir("kill");
-  ASSERT_EQ(Ahcsim("sweep " + kData + "grid_8.toml -j 2 -q -o " + reference.string()).status, 0);
-
-  // A real process, killed with SIGKILL (no handler runs) once two cases are recorded.
-  const std::string binary = AHCSIM_BINARY, sweep = kData + "grid_8.toml", out = dir.string();
+// Starts `ahcsim sweep SWEEP -j 1 -q -o OUT` and returns once `cases` case files are in DIR (or
+// after 120 s); -1 when the process could not be started.
+pid_t SpawnSweepOnceCasesAreRecorded(const std::string& sweep, const std::string& out,
+                                     const fs::path& dir, std::size_t cases) {
+  const std::string binary = AHCSIM_BINARY;
   std::vector<char*> argv = {const_cast<char*>(binary.c_str()),
                              const_cast<char*>("sweep"),
                              const_cast<char*>(sweep.c_str()),
@@ -174,11 +173,23 @@ TEST(SweepCli, KilledSweepRestartedFinishesWithTheSameTable) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  const int spawned = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (CaseFiles(dir).size() < 2 && std::chrono::steady_clock::now() < deadline)
+  while (CaseFiles(dir).size() < cases && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  return pid;
+}
+
+TEST(SweepCli, KilledSweepRestartedFinishesWithTheSameTable) {
+  const fs::path reference = FreshDir("kill_ref"), dir = FreshDir("kill");
+  ASSERT_EQ(Ahcsim("sweep " + kData + "grid_8.toml -j 2 -q -o " + reference.string()).status, 0);
+
+  // A real process, killed with SIGKILL (no handler runs) once two cases are recorded.
+  const std::string sweep = kData + "grid_8.toml", out = dir.string();
+  const pid_t pid = SpawnSweepOnceCasesAreRecorded(sweep, out, dir, 2);
+  ASSERT_GT(pid, 0);
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
   int wstatus = 0;
   ASSERT_EQ(::waitpid(pid, &wstatus, 0), pid);
@@ -199,6 +210,29 @@ TEST(SweepCli, KilledSweepRestartedFinishesWithTheSameTable) {
   // A third run has nothing left to do.
   const Result again = Ahcsim("sweep " + sweep + " -o " + out);
   EXPECT_NE(again.err.find("0 run now, 8 done before"), std::string::npos) << again.err;
+}
+
+// SIGTERM is what Slurm sends on scancel or at the time limit: the running case finishes or is
+// dropped, no new one starts, the finished ones are kept, and the status says which signal.
+TEST(SweepCli, TerminatedSweepExitsWithTheSignalStatusAndResumes) {
+  const fs::path reference = FreshDir("term_ref"), dir = FreshDir("term");
+  ASSERT_EQ(Ahcsim("sweep " + kData + "grid_8.toml -j 2 -q -o " + reference.string()).status, 0);
+  const std::string sweep = kData + "grid_8.toml", out = dir.string();
+  const pid_t pid = SpawnSweepOnceCasesAreRecorded(sweep, out, dir, 1);
+  ASSERT_GT(pid, 0);
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int wstatus = 0;
+  ASSERT_EQ(::waitpid(pid, &wstatus, 0), pid);
+  ASSERT_TRUE(WIFEXITED(wstatus)) << "the sweep did not handle SIGTERM";
+  EXPECT_EQ(WEXITSTATUS(wstatus), 128 + SIGTERM);
+  const auto before = CaseFiles(dir);
+  ASSERT_GE(before.size(), 1u);
+  ASSERT_LT(before.size(), 8u) << "the sweep finished before the signal";
+
+  const Result r = Ahcsim("sweep " + sweep + " -j 2 -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find(std::to_string(before.size()) + " done before"), std::string::npos) << r.err;
+  EXPECT_EQ(Slurp(dir / "results.csv"), Slurp(reference / "results.csv"));
 }
 
 TEST(SweepCli, FailingCaseIsRecordedAndTheOthersFinish) {

@@ -87,6 +87,10 @@ FaultSupervisorConfig SupervisorConfig(const Scenario& s) {
   c.pressure_min_Pa = s.Number(p + "pressure_min_Pa");
   c.pressure_max_Pa = s.Number(p + "pressure_max_Pa");
   c.supply_collapse_Pa = s.Number(p + "supply_collapse_Pa");
+  // The datasheet spool the controllers are told about (controller.nominal.spool_*).
+  c.spool_dynamics = s.Text("controller.nominal.spool_dynamics") == "second_order";
+  c.spool_natural_frequency_Hz = s.Number("controller.nominal.spool_natural_frequency_Hz");
+  c.spool_damping_ratio = s.Number("controller.nominal.spool_damping_ratio");
   return c;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/number_format.h"
+#include "plugins/hydraulic/control/spool_response.h"
 
 namespace ahcsim {
 namespace {
@@ -101,18 +102,27 @@ enum Slot : int {
   kCommandIntegral,  // ∫u dt since the last new stroke or pressure sample
   kSinceSample,      // time since that sample
   kPredictedRate,    // the valve model's stroke rate at that sample
+  kSpoolModelX,      // the datasheet spool driven by the command (position, velocity)
+  kSpoolModelV,
+  kSpoolIntegral,    // ∫ model spool position dt since the last new sample
+  kResponseAge,      // time the response filters have run since their restart (−1: restart)
+  kNoiseMeanSquare,  // running mean of the implied spool's squared sample-to-sample change
+  kNoiseTime,        // time that mean has run (a running mean until response_noise_filter_s)
+  kPrevEstimate,     // implied spool position at the previous sample
+  kResponseStep,     // the command step the response check currently requires
   kTripValue,        // kNumDetectors slots: the value each detector tripped on
   kSlots = kTripValue + kNumDetectors
 };
 
-constexpr std::array<const char*, 8> kOwnDiagnostics = {"sup_mode",
+constexpr std::array<const char*, 9> kOwnDiagnostics = {"sup_mode",
                                                         "sup_tripped",
                                                         "sup_heave_residual_m",
                                                         "sup_stroke_residual_m",
                                                         "sup_flow_residual_i_m_per_s",
                                                         "sup_flow_residual_o_m_per_s",
                                                         "sup_flow_check_ratio",
-                                                        "sup_valve_response_ratio"};
+                                                        "sup_valve_response_ratio",
+                                                        "sup_valve_response_step"};
 
 // Half a sample of slack when comparing accumulated times with a window.
 constexpr double kTimeSlack = 0.5;
@@ -166,6 +176,15 @@ void Validate(const FaultSupervisorConfig& c) {
   RequirePositive("response_command_step", c.response_command_step);
   RequirePositive("response_filter_s", c.response_filter_s);
   RequirePositive("response_min_time_s", c.response_min_time_s);
+  RequirePositive("response_noise_sigmas", c.response_noise_sigmas);
+  RequirePositive("response_noise_filter_s", c.response_noise_filter_s);
+  if (!(std::isfinite(c.response_settle_s) && c.response_settle_s >= 0.0))
+    throw std::invalid_argument("response_settle_s = " + FormatNumber(c.response_settle_s) +
+                                ": must be finite and >= 0");
+  if (c.spool_dynamics) {
+    RequirePositive("spool_natural_frequency_Hz", c.spool_natural_frequency_Hz);
+    RequirePositive("spool_damping_ratio", c.spool_damping_ratio);
+  }
   if (!(std::isfinite(c.response_min_ratio) && c.response_min_ratio < 1.0))
     throw std::invalid_argument("response_min_ratio = " + FormatNumber(c.response_min_ratio) +
                                 ": must be finite and < 1");
@@ -189,7 +208,10 @@ void Validate(const FaultSupervisorConfig& c) {
 class FaultSupervisor final : public Controller {
  public:
   FaultSupervisor(std::shared_ptr<const Controller> inner, const FaultSupervisorConfig& c)
-      : inner_(std::move(inner)), c_(c), inner_size_(inner_->state_size()) {
+      : inner_(std::move(inner)),
+        c_(c),
+        inner_size_(inner_->state_size()),
+        spool_omega_rad_per_s_(2.0 * M_PI * c.spool_natural_frequency_Hz) {
     for (const char* n : inner_->DiagnosticNames()) diagnostic_names_.push_back(n);
     inner_diagnostics_ = diagnostic_names_.size();
     diagnostic_names_.insert(diagnostic_names_.end(), kOwnDiagnostics.begin(),
@@ -207,6 +229,8 @@ class FaultSupervisor final : public Controller {
     s[kStartTime] = first.time_s;
     s[kResponseRatio] = 1.0;
     s[kAnchorTime] = -1.0;
+    s[kResponseAge] = -1.0;
+    s[kResponseStep] = c_.response_command_step;
     // Finite starting points only: a channel that is already broken trips at the first sample.
     const auto seed = [](double v) { return std::isfinite(v) ? v : 0.0; };
     s[kPrevHeave] = s[kHeaveIntegral] = seed(first.heave_m);
@@ -268,7 +292,8 @@ class FaultSupervisor final : public Controller {
     const int first = static_cast<int>(s[kFirstDetector]);
     for (int d = 0; d < kNumDetectors; ++d) {
       if (!(raised & (1u << d))) continue;
-      std::string detail = std::string(kDetectorNames[d]) + ": " + Describe(d, s[kTripValue + d]);
+      std::string detail =
+          std::string(kDetectorNames[d]) + ": " + Describe(d, s[kTripValue + d], s[kResponseStep]);
       if (d == first) {
         detail += RampsToSafeState(d) && c_.ramp_s > 0.0
                       ? "; response: spool ramps to closed over " + FormatNumber(c_.ramp_s) +
@@ -294,7 +319,7 @@ class FaultSupervisor final : public Controller {
     const std::span<const double> s = state.subspan(static_cast<std::size_t>(inner_size_));
     const double own[] = {s[kMode],           s[kTripped],       s[kHeaveResidual],
                           s[kStrokeResidual], s[kFlowResidualI], s[kFlowResidualO],
-                          s[kFlowMargin],     s[kResponseRatio]};
+                          s[kFlowMargin],     s[kResponseRatio], s[kResponseStep]};
     std::copy(std::begin(own), std::end(own), out.begin() + static_cast<long>(inner_diagnostics_));
   }
 
@@ -354,13 +379,14 @@ class FaultSupervisor final : public Controller {
       const double elapsed_s = y.time_s - s[kStartTime];
       // Until armed, the detectors learn (filters, integrators) but do not trip.
       std::uint32_t learning = 0;
-      std::uint32_t* trips = elapsed_s >= c_.arming_s - kTimeSlack * dt ? &newly : &learning;
+      const bool armed = elapsed_s >= c_.arming_s - kTimeSlack * dt;
+      std::uint32_t* trips = armed ? &newly : &learning;
       if (ok.mru) CheckMru(y, elapsed_s, s, dt, trips);
       // Once the blocking valves are closed the servo valve is cut off: its checks stop.
       const bool valve_live = static_cast<int>(s[kMode]) != kSafe;
       double predicted_rate_m_per_s = 0.0;
       if (valve_live && ok.stroke && ok.pressure)
-        predicted_rate_m_per_s = CheckValve(y, s, dt, trips);
+        predicted_rate_m_per_s = CheckValve(y, armed, s, dt, trips);
       if (valve_live && ok.pressure) CheckSupply(y, s, dt, trips);
       if (ok.stroke) CheckStroke(y, predicted_rate_m_per_s, elapsed_s, s, dt, trips);
       if (ok.pressure) CheckPressureStale(y, ok.stroke, s, dt, trips);
@@ -439,12 +465,22 @@ class FaultSupervisor final : public Controller {
   //                         response_command_step, the estimate must have moved by at least
   //                         response_min_ratio times as much. A flow-gain error scales the
   //                         ratio; a stuck spool makes it zero.
-  double CheckValve(const Measurements& y, std::span<double> s, double dt,
+  double CheckValve(const Measurements& y, bool armed, std::span<double> s, double dt,
                     std::uint32_t* newly) const {
     const NominalModel& n = c_.nominal;
     // The sensors may sample slower than the controller (zero-order hold): the model is
     // evaluated when a new stroke or pressure sample arrives, over the time T since the last
-    // one, with the command averaged over it.
+    // one, with the command averaged over it, and the position of the datasheet spool driven
+    // by the command held over dt (trapezoidal mean; the command itself without spool
+    // dynamics).
+    if (c_.spool_dynamics) {
+      const double before = s[kSpoolModelX];
+      AdvanceSpool(spool_omega_rad_per_s_, c_.spool_damping_ratio, s[kCommand], dt,
+                   &s[kSpoolModelX], &s[kSpoolModelV]);
+      s[kSpoolIntegral] += 0.5 * (before + s[kSpoolModelX]) * dt;
+    } else {
+      s[kSpoolIntegral] += s[kCommand] * dt;
+    }
     s[kCommandIntegral] += s[kCommand] * dt;
     s[kSinceSample] += dt;
     const bool new_sample = y.P_i_Pa != s[kPrevPi] || y.P_o_Pa != s[kPrevPo] ||
@@ -452,8 +488,12 @@ class FaultSupervisor final : public Controller {
                             y.stroke_rate_m_per_s != s[kPrevStrokeRate];
     if (!new_sample) return s[kPredictedRate];
     const double T = s[kSinceSample];
+    // The flow check uses the command: it compares instantaneous flows, and a spool model that
+    // is not the plant's (the datasheet default with an ideal valve) swamps it in a fast swing.
+    // The response check judges slow steps, where the model's lag is the honest comparison.
     const double u = s[kCommandIntegral] / T;
-    s[kCommandIntegral] = s[kSinceSample] = 0.0;
+    const double u_spool = s[kSpoolIntegral] / T;
+    s[kSpoolIntegral] = s[kCommandIntegral] = s[kSinceSample] = 0.0;
     const double half = 0.5 * n.stroke_m;
     const double x = std::clamp(y.stroke_m, -half, half);
     const double V_i = n.V_i_dead_m3 + n.A_i_m2 * (half + x);
@@ -475,7 +515,8 @@ class FaultSupervisor final : public Controller {
     const bool in_band = std::min(y.P_i_Pa, y.P_o_Pa) > c_.flow_check_min_Pa &&
                          std::max(y.P_i_Pa, y.P_o_Pa) < c_.flow_check_max_Pa;
     if (!in_band) {
-      s[kAnchorTime] = -1.0;  // no comparison across a pause
+      s[kAnchorTime] = -1.0;   // no comparison across a pause,
+      s[kResponseAge] = -1.0;  // and the response filters restart after it
       return s[kPredictedRate];
     }
 
@@ -504,28 +545,56 @@ class FaultSupervisor final : public Controller {
     const double dp_i = std::max(0.0, drop_i(sign)), dp_o = std::max(0.0, drop_o(sign));
     const double x_hat = (Q_i * std::sqrt(dp_i) + Q_o * std::sqrt(dp_o)) /
                          (n.k_v * std::max(dp_i + dp_o, 0.01 * (n.P_s_Pa - n.P_t_Pa)));
-    const double a_resp = T / (c_.response_filter_s + T);
-    s[kSpoolCommandLow] += a_resp * (u - s[kSpoolCommandLow]);
-    s[kSpoolEstimateLow] += a_resp * (x_hat - s[kSpoolEstimateLow]);
-    // Since the anchor the command has moved by Δu; the spool must have moved by at least
-    // response_min_ratio·Δu in the same direction. Only steps slower than response_min_time_s
-    // are judged (a faster one is within the spool's own lag). Re-anchored after each step and
-    // after response_window_s without one.
+    CheckResponse(u_spool, x_hat, y.time_s, T, armed, s, newly);
+    return s[kPredictedRate];
+  }
+
+  // valve_not_responding on the (model) spool position u and the implied one x̂, both
+  // low-passed over response_filter_s. Since the anchor the command has moved by Δu; the
+  // implied spool must have moved by at least response_min_ratio·Δu in the same direction.
+  // Judged once |Δu| reaches the required step, at the earliest response_min_time_s after
+  // the anchor (a faster step is within the spool's own lag); re-anchored after each step and
+  // after response_window_s without one. The required step is response_command_step or, if
+  // larger, the noise gate's. No anchor before arming and while the filters settle.
+  void CheckResponse(double u, double x_hat, double t_s, double T, bool armed, std::span<double> s,
+                     std::uint32_t* newly) const {
+    const double a = T / (c_.response_filter_s + T);
+    if (s[kResponseAge] < 0.0) {
+      s[kSpoolCommandLow] = u;
+      s[kSpoolEstimateLow] = x_hat;
+      s[kResponseAge] = 0.0;
+    } else {
+      s[kSpoolCommandLow] += a * (u - s[kSpoolCommandLow]);
+      s[kSpoolEstimateLow] += a * (x_hat - s[kSpoolEstimateLow]);
+      s[kResponseAge] += T;
+      // Running mean at first (weight T/(t + T)), then exponential over the filter time.
+      const double change = x_hat - s[kPrevEstimate];
+      s[kNoiseTime] += T;
+      const double w = T / (std::min(s[kNoiseTime], c_.response_noise_filter_s) + T);
+      s[kNoiseMeanSquare] += w * (change * change - s[kNoiseMeanSquare]);
+    }
+    s[kPrevEstimate] = x_hat;
+    // White noise of variance σ² = E[Δx̂²]/2 through the first-order filter: a/(2 − a)·σ²;
+    // the difference of two filtered values (estimate now and at the anchor): twice that.
+    const double sigma_change = std::sqrt(s[kNoiseMeanSquare] * a / (2.0 - a));
+    s[kResponseStep] = std::max(c_.response_command_step, c_.response_noise_sigmas * sigma_change /
+                                                              (1.0 - c_.response_min_ratio));
+    const double step = s[kResponseStep];
     const double du = s[kSpoolCommandLow] - s[kAnchorCommand];
-    const double step_time_s = y.time_s - s[kAnchorTime];
-    const bool stale_anchor = s[kAnchorTime] < 0.0 || step_time_s > c_.response_window_s;
-    if (!stale_anchor && std::abs(du) >= c_.response_command_step &&
-        step_time_s >= c_.response_min_time_s) {
+    const double step_time_s = t_s - s[kAnchorTime];
+    const bool settled = armed && s[kResponseAge] >= c_.response_settle_s - kTimeSlack * T;
+    const bool stale_anchor =
+        !settled || s[kAnchorTime] < 0.0 || step_time_s > c_.response_window_s;
+    if (!stale_anchor && std::abs(du) >= step && step_time_s >= c_.response_min_time_s) {
       s[kResponseRatio] = (s[kSpoolEstimateLow] - s[kAnchorEstimate]) / du;
       if (s[kResponseRatio] < c_.response_min_ratio)
         Trip(kValveNotResponding, s[kResponseRatio], s, newly);
     }
-    if (stale_anchor || std::abs(du) >= c_.response_command_step) {
+    if (stale_anchor || std::abs(du) >= step) {
       s[kAnchorCommand] = s[kSpoolCommandLow];
       s[kAnchorEstimate] = s[kSpoolEstimateLow];
-      s[kAnchorTime] = y.time_s;
+      s[kAnchorTime] = t_s;
     }
-    return s[kPredictedRate];
   }
 
   // With the spool open, both chambers drain toward tank once the supply pressure is gone.
@@ -543,11 +612,13 @@ class FaultSupervisor final : public Controller {
                    std::span<double> s, double dt, std::uint32_t* newly) const {
     const bool same = y.stroke_m == s[kPrevStroke] && y.stroke_rate_m_per_s == s[kPrevStrokeRate];
     s[kStrokeStaleTime] = same ? s[kStrokeStaleTime] + dt : 0.0;
-    s[kStrokeStaleMotion] =
-        same ? s[kStrokeStaleMotion] + std::abs(predicted_rate_m_per_s) * dt : 0.0;
+    // The travel the valve model predicts over the unchanged stretch, signed: the pressure-rate
+    // terms of the model integrate to the pressure change, so their noise does not accumulate
+    // (∫|v|dt would add it up and trip on a quantised stroke at rest).
+    s[kStrokeStaleMotion] = same ? s[kStrokeStaleMotion] + predicted_rate_m_per_s * dt : 0.0;
     if (s[kStrokeStaleTime] >= c_.stale_window_s - kTimeSlack * dt &&
-        s[kStrokeStaleMotion] > c_.stroke_min_change_m)
-      Trip(kStrokeStale, s[kStrokeStaleMotion], s, newly);
+        std::abs(s[kStrokeStaleMotion]) > c_.stroke_min_change_m)
+      Trip(kStrokeStale, std::abs(s[kStrokeStaleMotion]), s, newly);
     UpdateResidual(y.stroke_m, y.stroke_rate_m_per_s, kPrevStroke, kPrevStrokeRate, kStrokeIntegral,
                    kStrokeResidual, elapsed_s, s, dt);
     if (std::abs(s[kStrokeResidual]) > c_.stroke_residual_m)
@@ -570,7 +641,8 @@ class FaultSupervisor final : public Controller {
     }
   }
 
-  std::string Describe(int d, double v) const {
+  // `step`: the command step the response check required at the trip.
+  std::string Describe(int d, double v, double step) const {
     const std::string win = FormatNumber(c_.stale_window_s) + " s";
     switch (d) {
       case kMruNonFinite:
@@ -610,9 +682,8 @@ class FaultSupervisor final : public Controller {
                " x the model rate): stuck spool or lost supply";
       case kValveNotResponding:
         return "the spool position the measured flows imply moved " + FormatNumber(v) +
-               " x as far as the command over a step of " + FormatNumber(c_.response_command_step) +
-               " (threshold " + FormatNumber(c_.response_min_ratio) +
-               "): stuck spool or lost supply";
+               " x as far as the command over a step of " + FormatNumber(step) + " (threshold " +
+               FormatNumber(c_.response_min_ratio) + "): stuck spool or lost supply";
       case kSupplyLost:
         return "both chamber pressures below " + FormatNumber(c_.supply_collapse_Pa) + " Pa for " +
                FormatNumber(c_.supply_collapse_s) + " s with the spool open (max " +
@@ -625,6 +696,7 @@ class FaultSupervisor final : public Controller {
   std::shared_ptr<const Controller> inner_;
   FaultSupervisorConfig c_;
   int inner_size_;
+  double spool_omega_rad_per_s_;
   std::vector<const char*> diagnostic_names_;
   std::size_t inner_diagnostics_ = 0;
 };

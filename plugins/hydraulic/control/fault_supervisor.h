@@ -29,7 +29,7 @@ struct FaultSupervisorConfig {
   // have moved by more than the given amount.
   double stale_window_s = 0.2;
   double heave_min_change_m = 0.01;   // MRU: |ż|·T + ½|z̈|·T² from the held rate and accel
-  double stroke_min_change_m = 0.02;  // stroke: ∫|predicted stroke rate| over the window
+  double stroke_min_change_m = 0.02;  // stroke: |∫ predicted stroke rate dt| over the window
   double pressure_stale_window_s = 0.2;
   double pressure_min_stroke_travel_m = 0.05;  // pressure: measured stroke travel in the window
   // Consistency of a position with its integrated rate (complementary residual): the rate is
@@ -64,6 +64,23 @@ struct FaultSupervisorConfig {
   double response_min_time_s = 0.25;
   double response_min_ratio = 0.3;
   double response_window_s = 2.0;
+  // Noise gate: the step the command must make before it is judged grows with the noise of
+  // the implied spool position, to response_noise_sigmas standard deviations of the change
+  // of the low-passed estimate divided by (1 − response_min_ratio). The noise is the running
+  // mean square of the estimate's sample-to-sample change (time constant
+  // response_noise_filter_s), taken as white: σ² = E[Δx̂²]/2.
+  double response_noise_sigmas = 4.0;
+  double response_noise_filter_s = 1.0;
+  // After the first sample and after each pause of the valve checks the response filters
+  // restart from the current values; no anchor is taken until they have run this long, and
+  // none before arming_s.
+  double response_settle_s = 0.25;
+  // The datasheet spool (controller.nominal.spool_*, eq. S1 of docs/dob-ancc-plus.md): the
+  // response check compares the implied spool with the position this model gives for the
+  // command, not with the command (the flow check keeps the command, docs/faults.md §3).
+  bool spool_dynamics = true;
+  double spool_natural_frequency_Hz = 15.0;
+  double spool_damping_ratio = 0.7;
   double flow_filter_s = 0.05;
   // The valve check pauses while a chamber pressure is outside this band, where the relief or
   // the anti-cavitation valves may be flowing (the nominal model has neither).

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "plugins/hydraulic/control/spool_response.h"
+
 namespace ahcsim {
 namespace {
 
@@ -12,26 +14,6 @@ enum Slot : int { kU1 = 0, kU2, kAlpha1, kAlpha2 };
 
 [[noreturn]] void Refuse(const char* field, double v, const char* rule) {
   throw std::invalid_argument(std::string(field) + " = " + std::to_string(v) + ": " + rule);
-}
-
-// Step response of the spool from rest to u = 1 after time t: (position, velocity), for any
-// ζ > 0 (under-, critically and over-damped).
-void StepResponse(double w, double z, double t, double* x, double* v) {
-  if (z < 1.0) {
-    const double wd = w * std::sqrt(1.0 - z * z);
-    const double e = std::exp(-z * w * t);
-    *x = 1.0 - e * (std::cos(wd * t) + z * w / wd * std::sin(wd * t));
-    *v = e * w * w / wd * std::sin(wd * t);
-  } else if (z == 1.0) {
-    const double e = std::exp(-w * t);
-    *x = 1.0 - e * (1.0 + w * t);
-    *v = e * w * w * t;
-  } else {
-    const double r = w * std::sqrt(z * z - 1.0);
-    const double s1 = -z * w + r, s2 = -z * w - r;  // real poles
-    *x = 1.0 + (s2 * std::exp(s1 * t) - s1 * std::exp(s2 * t)) / (s1 - s2);
-    *v = s1 * s2 * (std::exp(s1 * t) - std::exp(s2 * t)) / (s1 - s2);
-  }
 }
 
 }  // namespace
@@ -53,7 +35,7 @@ SpoolCompensator::SpoolCompensator(const SpoolCompensatorConfig& c) : c_(c) {
 SpoolCompensator::Sampled SpoolCompensator::Discretise(double T) const {
   const double w = c_.spool_natural_frequency_rad_per_s, z = c_.spool_damping_ratio;
   double xs, vs;
-  StepResponse(w, z, T, &xs, &vs);
+  SpoolStepResponse(w, z, T, &xs, &vs);
   const double g0 = xs, g1 = vs;  // Γ
   // M e2 = Γ/ω²; A M = Φ − I. A e2-column: A (Γ/ω²) = (Φ − I) e2 => Φ e2 = e2 + A Γ/ω².
   const double m02 = g0 / (w * w), m12 = g1 / (w * w);

@@ -108,7 +108,7 @@ enum Slot : int {
   kResponseAge,      // time the response filters have run since their restart (−1: restart)
   kNoiseMeanSquare,  // running mean of the implied spool's squared sample-to-sample change
   kNoiseTime,        // time that mean has run (a running mean until response_noise_filter_s)
-  kPrevEstimate,     // implied spool position at the previous sample
+  kPrevEstimate,     // implied minus model spool position at the previous sample
   kResponseStep,     // the command step the response check currently requires
   kTripValue,        // kNumDetectors slots: the value each detector tripped on
   kSlots = kTripValue + kNumDetectors
@@ -567,13 +567,15 @@ class FaultSupervisor final : public Controller {
       s[kSpoolCommandLow] += a * (u - s[kSpoolCommandLow]);
       s[kSpoolEstimateLow] += a * (x_hat - s[kSpoolEstimateLow]);
       s[kResponseAge] += T;
+      // The noise is that of the residual x̂ − u: the spool's own motion, which both follow,
+      // is not noise (with slow sensors it dominates x̂'s sample-to-sample change).
       // Running mean at first (weight T/(t + T)), then exponential over the filter time.
-      const double change = x_hat - s[kPrevEstimate];
+      const double change = (x_hat - u) - s[kPrevEstimate];
       s[kNoiseTime] += T;
       const double w = T / (std::min(s[kNoiseTime], c_.response_noise_filter_s) + T);
       s[kNoiseMeanSquare] += w * (change * change - s[kNoiseMeanSquare]);
     }
-    s[kPrevEstimate] = x_hat;
+    s[kPrevEstimate] = x_hat - u;
     // White noise of variance σ² = E[Δx̂²]/2 through the first-order filter: a/(2 − a)·σ²;
     // the difference of two filtered values (estimate now and at the anchor): twice that.
     const double sigma_change = std::sqrt(s[kNoiseMeanSquare] * a / (2.0 - a));

@@ -67,8 +67,8 @@ struct FaultSupervisorConfig {
   // Noise gate: the step the command must make before it is judged grows with the noise of
   // the implied spool position, to response_noise_sigmas standard deviations of the change
   // of the low-passed estimate divided by (1 − response_min_ratio). The noise is the running
-  // mean square of the estimate's sample-to-sample change (time constant
-  // response_noise_filter_s), taken as white: σ² = E[Δx̂²]/2.
+  // mean square of the sample-to-sample change of the residual r = x̂ − (model spool), time
+  // constant response_noise_filter_s, taken as white: σ² = E[Δr²]/2.
   double response_noise_sigmas = 4.0;
   double response_noise_filter_s = 1.0;
   // After the first sample and after each pause of the valve checks the response filters

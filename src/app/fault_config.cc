@@ -122,8 +122,8 @@ void AddFaultKeys(ScenarioSchema& s) {
   enabled.type = KeyType::kBool;
   enabled.default_bool = true;
   enabled.description =
-      "fault supervisor around pid and dob_ancc: detects sensor and actuator faults from the "
-      "measurements and goes to the safe state (docs/faults.md)";
+      "fault supervisor around every controller but passive and open_loop: detects sensor and "
+      "actuator faults from the measurements and goes to the safe state (docs/faults.md)";
   s.Add(enabled);
   const FaultSupervisorConfig d;
   s.Add(Number(p + "ramp_s", "s", d.ramp_s, 0, 100,

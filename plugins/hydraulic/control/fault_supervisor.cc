@@ -106,7 +106,7 @@ enum Slot : int {
   kSpoolModelV,
   kSpoolIntegral,    // ∫ model spool position dt since the last new sample
   kResponseAge,      // time the response filters have run since their restart (−1: restart)
-  kNoiseMeanSquare,  // running mean of the implied spool's squared sample-to-sample change
+  kNoiseMeanSquare,  // running mean of the squared sample-to-sample change of x̂ − model
   kNoiseTime,        // time that mean has run (a running mean until response_noise_filter_s)
   kPrevEstimate,     // implied minus model spool position at the previous sample
   kResponseStep,     // the command step the response check currently requires
@@ -461,10 +461,7 @@ class FaultSupervisor final : public Controller {
   //                         flow_residual_m_per_s + flow_residual_fraction·|implied| in both
   //                         chambers with the same sign;
   //   valve_not_responding: the spool position the measured flows imply does not follow the
-  //                         command: when the (low-passed) command has moved by
-  //                         response_command_step, the estimate must have moved by at least
-  //                         response_min_ratio times as much. A flow-gain error scales the
-  //                         ratio; a stuck spool makes it zero.
+  //                         datasheet spool driven by the command (CheckResponse).
   double CheckValve(const Measurements& y, bool armed, std::span<double> s, double dt,
                     std::uint32_t* newly) const {
     const NominalModel& n = c_.nominal;
@@ -576,8 +573,8 @@ class FaultSupervisor final : public Controller {
       s[kNoiseMeanSquare] += w * (change * change - s[kNoiseMeanSquare]);
     }
     s[kPrevEstimate] = x_hat - u;
-    // White noise of variance σ² = E[Δx̂²]/2 through the first-order filter: a/(2 − a)·σ²;
-    // the difference of two filtered values (estimate now and at the anchor): twice that.
+    // White noise of variance σ² = E[Δr²]/2 (r = x̂ − u) through the first-order filter:
+    // a/(2 − a)·σ²; the difference of two filtered values (now and at the anchor): twice that.
     const double sigma_change = std::sqrt(s[kNoiseMeanSquare] * a / (2.0 - a));
     s[kResponseStep] = std::max(c_.response_command_step, c_.response_noise_sigmas * sigma_change /
                                                               (1.0 - c_.response_min_ratio));

@@ -277,5 +277,30 @@ TEST(FaultSupervisor, RefusesAnInvalidConfigurationNamingTheField) {
   EXPECT_THROW(MakeFaultSupervisor(nullptr, FaultSupervisorConfig{}), std::invalid_argument);
 }
 
+// The noise gate, the settle time and the datasheet spool of the valve-response check are
+// validated too; the spool is only checked when it is used.
+TEST(FaultSupervisor, RefusesAnInvalidNoiseGateOrSpool) {
+  const auto inner = std::make_shared<Stub>();
+  const auto refused = [&](const FaultSupervisorConfig& c, const std::string& field) {
+    try {
+      MakeFaultSupervisor(inner, c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what()).rfind(field + " = ", 0) == 0;
+    }
+    return false;
+  };
+  FaultSupervisorConfig c;
+  c.response_noise_sigmas = 0.0;
+  EXPECT_TRUE(refused(c, "response_noise_sigmas"));
+  c = {};
+  c.response_settle_s = -0.1;
+  EXPECT_TRUE(refused(c, "response_settle_s"));
+  c = {};
+  c.spool_natural_frequency_Hz = -15.0;
+  EXPECT_TRUE(refused(c, "spool_natural_frequency_Hz"));
+  c.spool_dynamics = false;  // an ideal valve: the frequency is not used
+  EXPECT_NO_THROW(MakeFaultSupervisor(inner, c));
+}
+
 }  // namespace
 }  // namespace ahcsim

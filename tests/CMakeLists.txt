@@ -3,6 +3,10 @@ include(GoogleTest)
 
 # Every tests/**/*_test.cc goes into one binary; CTest sees each TEST separately.
 file(GLOB_RECURSE AHCSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# The step-allocation test replaces the global operator new; it gets a binary of its own so that
+# every other test keeps the allocator (and AddressSanitizer's new/delete checks) as shipped.
+set(AHCSIM_ALLOC_TEST_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/cosim/step_allocation_test.cc)
+list(REMOVE_ITEM AHCSIM_TEST_SOURCES ${AHCSIM_ALLOC_TEST_SOURCE})
 add_executable(ahcsim_tests ${AHCSIM_TEST_SOURCES})
 target_link_libraries(ahcsim_tests PRIVATE ahcsim_app GTest::gtest GTest::gtest_main)
 target_compile_options(ahcsim_tests PRIVATE ${AHCSIM_WARNINGS})
@@ -11,6 +15,12 @@ target_compile_definitions(ahcsim_tests PRIVATE
   AHCSIM_BINARY="$<TARGET_FILE:ahcsim>")
 add_dependencies(ahcsim_tests ahcsim)
 gtest_discover_tests(ahcsim_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600)
+
+add_executable(ahcsim_alloc_tests ${AHCSIM_ALLOC_TEST_SOURCE})
+target_link_libraries(ahcsim_alloc_tests PRIVATE ahcsim_app GTest::gtest GTest::gtest_main)
+target_compile_options(ahcsim_alloc_tests PRIVATE ${AHCSIM_WARNINGS})
+gtest_discover_tests(ahcsim_alloc_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600)
 
 # ahcsim's physics regression suite through `ahcsim regress` (docs/regress.md). The command

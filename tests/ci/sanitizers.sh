@@ -12,7 +12,7 @@ if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cc
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DAHCSIM_BUILD_BENCH=OFF \
   "${launcher[@]}" >/dev/null
-cmake --build "$build" -j2 --target ahcsim ahcsim_tests
+cmake --build "$build" -j2 --target ahcsim ahcsim_tests ahcsim_alloc_tests
 
 # MuJoCo, OSMesa and FFmpeg are Debian's uninstrumented libraries; tests/ci/lsan.supp lists the
 # allocations they keep for the life of the process.

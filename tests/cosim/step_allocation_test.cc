@@ -1,8 +1,10 @@
 // The step loop allocates nothing: Simulation::Step with a record, the metrics accumulator and
 // the CSV writer's WriteRow, on the calling thread, after the first steps have sized the record;
 // only logging an event (at its onset, at most kMaxEventsPerType per type) may allocate its text.
-// Counted by replacing the global operator new for this test binary (it forwards to malloc and
-// counts only while a thread has counting switched on).
+// Counted by replacing the global operator new in this test's own binary, ahcsim_alloc_tests (it
+// forwards to malloc and counts only while a thread has counting switched on). Every form is
+// replaced, nothrow and aligned included, so that no block allocated by the toolchain's operator
+// new (or AddressSanitizer's) is released by free here, or the other way round.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -43,6 +45,59 @@ void operator delete(void* p, std::size_t) noexcept {
   std::free(p);
 }
 void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  if (g_counting) ++g_allocations;
+  return std::malloc(size ? size : 1);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
+  return operator new(size, tag);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+
+namespace {
+void* AlignedAllocation(std::size_t size, std::align_val_t alignment) noexcept {
+  if (g_counting) ++g_allocations;
+  const auto a = static_cast<std::size_t>(alignment);
+  return std::aligned_alloc(a, (size + a - 1) / a * a);  // size: a multiple of the alignment
+}
+}  // namespace
+
+void* operator new(std::size_t size, std::align_val_t alignment) {
+  if (void* p = AlignedAllocation(size ? size : 1, alignment)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t alignment) {
+  return operator new(size, alignment);
+}
+void* operator new(std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  return AlignedAllocation(size ? size : 1, alignment);
+}
+void* operator new[](std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  return AlignedAllocation(size ? size : 1, alignment);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
   std::free(p);
 }
 

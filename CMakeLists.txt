@@ -68,13 +68,14 @@ target_link_libraries(ahcsim PRIVATE ahcsim_app)
 target_compile_options(ahcsim PRIVATE ${AHCSIM_WARNINGS})
 
 # Benchmarks (Google Benchmark): every bench/*.cc, one binary; built by default, run by hand
-# (bench/README.md). benchmark_main provides main(): bench files only register benchmarks.
+# (bench/README.md). bench/bench_main.cc is main() (Google Benchmark's, with a CSV file reporter
+# that takes the union of the counters); the other bench files only register benchmarks.
 option(AHCSIM_BUILD_BENCH "Build the benchmarks" ON)
 if(AHCSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB AHCSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cc)
   add_executable(ahcsim_bench ${AHCSIM_BENCH_SOURCES})
-  target_link_libraries(ahcsim_bench PRIVATE ahcsim_app benchmark::benchmark_main)
+  target_link_libraries(ahcsim_bench PRIVATE ahcsim_app benchmark::benchmark)
   target_compile_options(ahcsim_bench PRIVATE ${AHCSIM_WARNINGS})
 endif()
 

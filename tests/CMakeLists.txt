@@ -27,3 +27,11 @@ add_test(NAME slurm_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:ahcsim>
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_sweep PROPERTIES LABELS "slurm" TIMEOUT 900)
+# The benchmark binary's CSV file holds benchmarks with different counters (here none, then the
+# sweep's): Google Benchmark's own CSVReporter aborts on that (bench/bench_main.cc).
+if(AHCSIM_BUILD_BENCH)
+  add_test(NAME bench_csv_union
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/csv_union_test.sh
+                   $<TARGET_FILE:ahcsim_bench> ${CMAKE_BINARY_DIR}/bench_csv_union.csv)
+  set_tests_properties(bench_csv_union PROPERTIES TIMEOUT 120)
+endif()

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cosim/point_force.h"
 #include "plugin/registry.h"
 
 namespace ahcsim {
@@ -77,10 +78,10 @@ CouplingReport PayloadCoupling::Apply(const mjModel* m, mjData* d, double t,
     ends.payout_speed_m_per_s = config_.payout_speed_m_per_s;
   const LineStepResult r = line_.Advance(ends, m->opt.timestep, state.first(line_.state_size()));
   if (r.non_finite) throw ConfigError("hoist line: non-finite state");
-  const mjtNum zero[3] = {0, 0, 0};
-  // The step-mean force: the impulse the line passed over the step, applied at each end.
-  mj_applyFT(m, d, r.mean_force_on_a_N, zero, ends.a_pos_m, rod_body_, d->qfrc_applied);
-  mj_applyFT(m, d, r.mean_force_on_b_N, zero, ends.b_pos_m, payload_body_, d->qfrc_applied);
+  // The step-mean force: the impulse the line passed over the step, applied at each end
+  // (ApplyPointForce: mj_applyFT's bits over the body's DOF chain only).
+  ApplyPointForce(m, d, r.mean_force_on_a_N, ends.a_pos_m, rod_body_, d->qfrc_applied);
+  ApplyPointForce(m, d, r.mean_force_on_b_N, ends.b_pos_m, payload_body_, d->qfrc_applied);
   CouplingReport rep;
   rep.tension_top_N = r.tension_top_N;
   rep.tension_bottom_N = r.tension_bottom_N;
@@ -116,7 +117,7 @@ CouplingReport PayloadCoupling::Apply(const mjModel* m, mjData* d, double t,
   }
   const double* lagged = state.data() + line_.state_size();
   const hydro::HydroForces h = hydro_.ComputeWithLaggedAcceleration(body, water, lagged);
-  mj_applyFT(m, d, h.force_N, zero, h.centre_of_buoyancy_m, payload_body_, d->qfrc_applied);
+  ApplyPointForce(m, d, h.force_N, h.centre_of_buoyancy_m, payload_body_, d->qfrc_applied);
 
   rep.submerged_fraction = h.submerged_fraction;
   return rep;

@@ -3,6 +3,8 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -73,6 +75,19 @@ void RefuseLoadWarning(const std::string& path, const std::string& warning) {
   const int line = warning.find("NaN") != std::string::npos ? FirstNanLine(path) : 0;
   throw ConfigError("run.model: " + path + ": MuJoCo: " + OneLine(warning) +
                     (line > 0 ? " (line " + std::to_string(line) + ")" : ""));
+}
+
+// A double is ±inf or NaN exactly when all its exponent bits are set; or-ing that test over the
+// bit patterns is one branch-free pass that the compiler vectorises.
+bool AllFinite(const double* x, int n) {
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+  std::uint64_t bad = 0;
+  for (int i = 0; i < n; ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, x + i, sizeof bits);
+    bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
+  }
+  return bad == 0;
 }
 
 int IndexOf(const std::vector<SignalSpec>& specs, const std::string& name) {
@@ -188,6 +203,8 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
     if (command_slot < 0)
       throw ConfigError("plugin " + cylinder().spec->name + " has no input spool_command");
     command_adr_ = cylinder().state_adr + command_slot;
+    if (const int blocking = cylinder().impl->InputIndex("blocking_valve"); blocking >= 0)
+      blocking_adr_ = cylinder().state_adr + blocking;
     if (coupling_) {
       // The tracking target is referred to the tip's height at t = 0.
       mjData* scratch = MakeData();
@@ -408,9 +425,8 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
   if (sampled) {
     command = config_.controller->Command(meas, ctrl_state, controller_period_steps_ * dt);
     // The controller's fail-safe output, where the plant has blocking valves.
-    if (const int blocking = cyl.impl->InputIndex("blocking_valve"); blocking >= 0)
-      d->userdata[cyl.state_adr + blocking] =
-          config_.controller->BlockingValveClosed(ctrl_state) ? 1.0 : 0.0;
+    if (blocking_adr_ >= 0)
+      d->userdata[blocking_adr_] = config_.controller->BlockingValveClosed(ctrl_state) ? 1.0 : 0.0;
   }
 
   if (record) {
@@ -451,17 +467,14 @@ void Simulation::CheckState(const mjData* d, double t_s) const {
       throw DivergenceError(t_s, "MuJoCo reported a bad qpos/qvel/qacc and reset the state" +
                                      (text.empty() ? "" : " (" + OneLine(text) + ")"));
     }
-  for (int i = 0; i < model_->nq; ++i)
-    if (!std::isfinite(d->qpos[i])) throw DivergenceError(t_s, "non-finite qpos");
-  for (int i = 0; i < model_->nv; ++i)
-    if (!std::isfinite(d->qvel[i])) throw DivergenceError(t_s, "non-finite qvel");
+  if (!AllFinite(d->qpos, model_->nq)) throw DivergenceError(t_s, "non-finite qpos");
+  if (!AllFinite(d->qvel, model_->nv)) throw DivergenceError(t_s, "non-finite qvel");
   // Integrated state only: the caches follow from qpos and time (a bad one shows in qacc).
   const int integrated_end =
       coupling_ ? coupling_adr_ + coupling_->integrated_state_size() : coupling_adr_;
-  for (const auto& [begin, end] : {std::pair{0, integrated_end}, {plugins_adr_, model_->nuserdata}})
-    for (int i = begin; i < end; ++i)
-      if (!std::isfinite(d->userdata[i]))
-        throw DivergenceError(t_s, "non-finite plugin, sensor or controller state");
+  if (!AllFinite(d->userdata, integrated_end) ||
+      !AllFinite(d->userdata + plugins_adr_, model_->nuserdata - plugins_adr_))
+    throw DivergenceError(t_s, "non-finite plugin, sensor or controller state");
   const auto s = cylinder().State(d);
   for (int idx : {0, 1})
     if (std::abs(s[idx]) > kPressureBound_Pa)

@@ -163,7 +163,8 @@ class Simulation {
   double x_h0_m_ = 0;  // x_h(0), for the tracking target
   int controller_period_steps_ = 1;
   int sig_x_p_ = 0, sig_v_p_ = 0, sig_P_i_ = 0, sig_P_o_ = 0;
-  int command_adr_ = 0;  // userdata index of the cylinder's spool_command input
+  int command_adr_ = 0;    // userdata index of the cylinder's spool_command input
+  int blocking_adr_ = -1;  // userdata index of its blocking_valve input, -1 if it has none
 };
 
 // Installs a MuJoCo error handler that throws instead of exiting the process, and a warning

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ahcsim {
 
@@ -31,11 +32,11 @@ std::int64_t MetricsAccumulator::event_count(const std::string& type) const {
   return 0;
 }
 
-void MetricsAccumulator::Counted(double t, const std::string& type, const std::string& detail) {
+void MetricsAccumulator::Counted(double t, const std::string& type, std::string detail) {
   auto it =
       std::find_if(counts_.begin(), counts_.end(), [&](const auto& c) { return c.first == type; });
   if (it == counts_.end()) it = counts_.insert(counts_.end(), {type, 0});
-  if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, detail});
+  if (++it->second <= kMaxEventsPerType) events_.push_back({t, type, std::move(detail)});
 }
 
 template <class DetailFn>

@@ -56,7 +56,8 @@ class MetricsAccumulator {
   // onset formats and allocates nothing.
   template <class DetailFn>
   void Onset(bool active, bool* was_active, double t, const char* type, DetailFn detail);
-  void Counted(double t, const std::string& type, const std::string& detail);
+  // `detail` by value: an onset's text is moved into the log, allocated once.
+  void Counted(double t, const std::string& type, std::string detail);
 
   void CheckPressureBounds(const StepRecord& r);
   void CheckMujocoWarnings(const StepRecord& r);

@@ -29,29 +29,33 @@ PrescribedVessel::PrescribedVessel(const mjModel* m, const std::vector<std::stri
   }
 }
 
-// mj_solveLD (MuJoCo 2.2.2, engine_core_smooth.c) on e_c for c < n, restricted to DOFs < n:
-// x ← L⁻ᵀx (only ancestors of nonzero entries change), x ← D⁻¹x, x ← L⁻¹x (row i reads its
-// ancestors only). A DOF's ancestors have smaller indices, so DOFs ≥ n never enter.
-void PrescribedVessel::LeadingInverseBlock(const mjData* d,
-                                           double out[kMaxJoints][kMaxJoints + 1]) const {
-  for (int c = 0; c < n_; ++c) {
-    double x[kMaxJoints] = {};
-    x[c] = 1.0;
-    for (int i = c; i >= 0; --i) {  // entries above c stay 0: only ancestors change
-      const double tmp = x[i];
-      if (simple_[i] || tmp == 0.0) continue;
+// Derivation (M = LᵀDL, L = [L_vv 0; L_cv L_cc] since a vessel DOF has no crane DOF as an
+// ancestor): z = L⁻ᵀ(f + [τ; 0]) = [y_v + L_vv⁻ᵀ τ; y_c] with y = L⁻ᵀ f, and qacc_v = L_vv⁻¹
+// D_v⁻¹ z_v. Setting qacc_v = a gives L_vv⁻ᵀ τ = D_v L_vv a − y_v. The sweep y = L⁻ᵀ f is the first
+// loop of mj_solveLD (MuJoCo 2.2.2, engine_core_smooth.c) over all DOFs; the rest touches the
+// leading n×n block only.
+void PrescribedVessel::LeadingComputedTorque(const mjModel* m, const mjData* d, double* y,
+                                             const double* target, double* tau) const {
+  for (int i = m->nv - 1; i >= 0; --i) {  // y ← L⁻ᵀ y: a DOF's entry feeds its ancestors
+    const double tmp = y[i];
+    if (m->dof_simplenum[i] || tmp == 0.0) continue;
+    int adr = m->dof_Madr[i] + 1;
+    for (int j = m->dof_parentid[i]; j >= 0; j = m->dof_parentid[j]) y[j] -= d->qLD[adr++] * tmp;
+  }
+  double w[kMaxJoints];
+  for (int i = 0; i < n_; ++i) {  // w = D_v (L_vv a) − y_v; L_ii = 1
+    double u = target[i];
+    if (!simple_[i]) {
       const double* l = d->qLD + madr_[i] + 1;
-      for (int a = 0; a < ancestor_count_[i]; ++a) x[ancestors_[i][a]] -= l[a] * tmp;
+      for (int k = 0; k < ancestor_count_[i]; ++k) u += l[k] * target[ancestors_[i][k]];
     }
-    for (int i = 0; i < n_; ++i) x[i] *= d->qLDiagInv[i];
-    for (int i = 0; i < n_; ++i) {
-      if (simple_[i]) continue;
-      const double* l = d->qLD + madr_[i] + 1;
-      double tmp = x[i];
-      for (int a = 0; a < ancestor_count_[i]; ++a) tmp -= l[a] * x[ancestors_[i][a]];
-      x[i] = tmp;
-    }
-    for (int i = 0; i < n_; ++i) out[i][c] = x[i];
+    w[i] = d->qLD[madr_[i]] * u - y[i];
+  }
+  for (int i = 0; i < n_; ++i) tau[i] = w[i];
+  for (int i = 0; i < n_; ++i) {  // τ = L_vvᵀ w
+    if (simple_[i]) continue;
+    const double* l = d->qLD + madr_[i] + 1;
+    for (int k = 0; k < ancestor_count_[i]; ++k) tau[ancestors_[i][k]] += l[k] * w[i];
   }
 }
 
@@ -68,40 +72,41 @@ void PrescribedVessel::ApplyComputedTorque(const mjModel* m, mjData* d,
   mj_fwdActuation(m, d);
   mjMARKSTACK;  // scratch from mjData's stack: no allocation in the step loop
   mjtNum* f = mj_stackAlloc(d, nv);
-  mjtNum* minv_f = mj_stackAlloc(d, nv);
-  mjtNum* e = mj_stackAlloc(d, nv);
-  mjtNum* minv_e = mj_stackAlloc(d, nv);
   for (int i = 0; i < nv; ++i)
     f[i] = d->qfrc_passive[i] + d->qfrc_actuator[i] + d->qfrc_applied[i] - d->qfrc_bias[i];
-  mj_solveM(m, d, minv_f, f, 1);
-  // A = (M⁻¹)_vv (n×n), b = a − (M⁻¹ f)_v.
-  double A[kMaxJoints][kMaxJoints + 1];
+  double tau[kMaxJoints];
   if (leading_) {
-    LeadingInverseBlock(d, A);
+    LeadingComputedTorque(m, d, f, target, tau);  // f becomes L⁻ᵀ f
   } else {
+    // General DOFs: A = (M⁻¹)_vv column by column, b = a − (M⁻¹ f)_v, then A τ = b.
+    mjtNum* minv_f = mj_stackAlloc(d, nv);
+    mjtNum* e = mj_stackAlloc(d, nv);
+    mjtNum* minv_e = mj_stackAlloc(d, nv);
+    mj_solveM(m, d, minv_f, f, 1);
+    double A[kMaxJoints][kMaxJoints + 1];
     for (int j = 0; j < n_; ++j) {
       for (int i = 0; i < nv; ++i) e[i] = i == dof_[j] ? 1.0 : 0.0;
       mj_solveM(m, d, minv_e, e, 1);
       for (int i = 0; i < n_; ++i) A[i][j] = minv_e[dof_[i]];
     }
-  }
-  for (int i = 0; i < n_; ++i) A[i][n_] = target[i] - minv_f[dof_[i]];
-  // Gaussian elimination with partial pivoting on the small, symmetric positive-definite system.
-  for (int c = 0; c < n_; ++c) {
-    int pivot = c;
-    for (int r = c + 1; r < n_; ++r)
-      if (std::abs(A[r][c]) > std::abs(A[pivot][c])) pivot = r;
-    for (int k = 0; k <= n_; ++k) std::swap(A[c][k], A[pivot][k]);
-    for (int r = c + 1; r < n_; ++r) {
-      const double factor = A[r][c] / A[c][c];
-      for (int k = c; k <= n_; ++k) A[r][k] -= factor * A[c][k];
+    for (int i = 0; i < n_; ++i) A[i][n_] = target[i] - minv_f[dof_[i]];
+    // Gaussian elimination with partial pivoting on the small, symmetric positive-definite
+    // system.
+    for (int c = 0; c < n_; ++c) {
+      int pivot = c;
+      for (int r = c + 1; r < n_; ++r)
+        if (std::abs(A[r][c]) > std::abs(A[pivot][c])) pivot = r;
+      for (int k = 0; k <= n_; ++k) std::swap(A[c][k], A[pivot][k]);
+      for (int r = c + 1; r < n_; ++r) {
+        const double factor = A[r][c] / A[c][c];
+        for (int k = c; k <= n_; ++k) A[r][k] -= factor * A[c][k];
+      }
     }
-  }
-  double tau[kMaxJoints];
-  for (int r = n_ - 1; r >= 0; --r) {
-    double sum = A[r][n_];
-    for (int k = r + 1; k < n_; ++k) sum -= A[r][k] * tau[k];
-    tau[r] = sum / A[r][r];
+    for (int r = n_ - 1; r >= 0; --r) {
+      double sum = A[r][n_];
+      for (int k = r + 1; k < n_; ++k) sum -= A[r][k] * tau[k];
+      tau[r] = sum / A[r][r];
+    }
   }
   for (int i = 0; i < n_; ++i) d->qfrc_applied[dof_[i]] += tau[i];
   mjFREESTACK;

@@ -27,10 +27,13 @@ class PrescribedVessel {
   int dof(int i) const { return dof_[i]; }
 
  private:
-  // (M⁻¹)_vv from the factor qLD when the vessel DOFs are the model's leading DOFs 0..n−1 (the
-  // root chain): then mj_solveM on a unit vector e_c touches only the leading block up to its
-  // leading entries, and this repeats exactly those operations (same bits, ~nv/n times less).
-  void LeadingInverseBlock(const mjData* d, double out[kMaxJoints][kMaxJoints + 1]) const;
+  // The leading case (vessel DOFs = the model's DOFs 0..n−1, the root chain): with MuJoCo's
+  // factor M = LᵀDL (L unit lower triangular, nonzero only at ancestors), the leading blocks of L
+  // and D alone give (M⁻¹)_vv = L_vv⁻¹ D_v⁻¹ L_vv⁻ᵀ, so the torque needs no inverse and no
+  // elimination: τ = L_vvᵀ (D_v L_vv a − (L⁻ᵀ f)_v) (docs/performance.md, "computed torque").
+  // (f in y, the factor in d, target a) => τ; y is overwritten with L⁻ᵀ f.
+  void LeadingComputedTorque(const mjModel* m, const mjData* d, double* y, const double* target,
+                             double* tau) const;
 
   int n_ = 0;
   bool leading_ = false;  // dof_[i] == i for every i

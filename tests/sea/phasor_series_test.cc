@@ -60,6 +60,89 @@ TEST(PhasorSeries, Sse2AndAvx2KernelsAgreeBitForBit) {
     }
 }
 
+// The two-pass recurrence the fused kernel replaced (values and accelerations from z_k, then
+// z ← z·R, then the rates from z_{k+1}), written out lane by lane: four partial sums over blocks of
+// four components, added as (l0 + l1) + (l2 + l3). The one-pass kernel must give the same bits.
+std::vector<Out> TwoPassReference(const Series& s, int steps, int resync) {
+  constexpr int kLanes = 4;
+  const std::size_t n = (s.omega.size() + kLanes - 1) / kLanes * kLanes;
+  std::vector<double> w(n, 0.0), cr(6 * n, 0.0), ci(6 * n, 0.0), rr(n, 1.0), ri(n, 0.0);
+  for (std::size_t i = 0; i < s.omega.size(); ++i) {
+    w[i] = s.omega[i];
+    rr[i] = std::cos(w[i] * kDt);
+    ri[i] = std::sin(w[i] * kDt);
+    for (std::size_t c = 0; c < 6; ++c) {
+      cr[6 * i + c] = s.c[6 * i + c].real();
+      ci[6 * i + c] = s.c[6 * i + c].imag();
+    }
+  }
+  std::vector<double> zr(n), zi(n);
+  const auto exact = [&](int k) {
+    const double t = static_cast<double>(k) * kDt;
+    for (std::size_t i = 0; i < n; ++i) {
+      zr[i] = std::cos(w[i] * t);
+      zi[i] = std::sin(w[i] * t);
+    }
+  };
+  const auto total = [](const double* l) { return (l[0] + l[1]) + (l[2] + l[3]); };
+  const auto rate = [&](double* out) {
+    for (std::size_t c = 0; c < 6; ++c) {
+      double l[kLanes] = {};
+      for (std::size_t i = 0; i < n; ++i)
+        l[i % kLanes] += -w[i] * (cr[6 * i + c] * zi[i] + ci[6 * i + c] * zr[i]);
+      out[c] = total(l);
+    }
+  };
+  std::vector<Out> out(static_cast<std::size_t>(steps));
+  double v[6];
+  exact(0);
+  rate(v);
+  for (int k = 0; k < steps; ++k) {
+    Out& o = out[static_cast<std::size_t>(k)];
+    for (std::size_t c = 0; c < 6; ++c) {
+      double lx[kLanes] = {}, la[kLanes] = {};
+      for (std::size_t i = 0; i < n; ++i) {
+        const double re = cr[6 * i + c] * zr[i] - ci[6 * i + c] * zi[i];
+        lx[i % kLanes] += re;
+        la[i % kLanes] += -(w[i] * w[i]) * re;
+      }
+      o.x[c] = total(lx);
+      o.a[c] = total(la);
+      o.v[c] = v[c];
+    }
+    if ((k + 1) % resync == 0) {
+      exact(k + 1);
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        const double r = zr[i] * rr[i] - zi[i] * ri[i];
+        zi[i] = zr[i] * ri[i] + zi[i] * rr[i];
+        zr[i] = r;
+      }
+    }
+    rate(o.v_next);
+    for (int c = 0; c < 6; ++c) v[c] = o.v_next[c];
+  }
+  return out;
+}
+
+TEST(PhasorSeries, OnePassKernelMatchesTheTwoPassRecurrenceBitForBit) {
+  const Series s = RandomSeries();
+  const auto expected = TwoPassReference(s, 350, 100);
+  __builtin_cpu_init();
+  std::vector<PhasorSeries::Kernel> kernels = {PhasorSeries::Kernel::kSse2};
+  if (__builtin_cpu_supports("avx2")) kernels.push_back(PhasorSeries::Kernel::kAvx2);
+  for (const auto kernel : kernels) {
+    const auto got = StepAll(PhasorSeries(s.omega, s.c, 6, kDt, 100, kernel), 350);
+    for (std::size_t k = 0; k < got.size(); ++k)
+      for (int ch = 0; ch < 6; ++ch) {
+        EXPECT_EQ(got[k].x[ch], expected[k].x[ch]) << k;
+        EXPECT_EQ(got[k].v[ch], expected[k].v[ch]) << k;
+        EXPECT_EQ(got[k].a[ch], expected[k].a[ch]) << k;
+        EXPECT_EQ(got[k].v_next[ch], expected[k].v_next[ch]) << k;
+      }
+  }
+}
+
 // s_c = Σ Re(C e^{iωt}), ṡ_c = −Σ ω Im(C e^{iωt}), s̈_c = −Σ ω² Re(C e^{iωt}) evaluated
 // directly; tolerance 1e-13 of Σ|C| ω^p (a few hundred rounded rotations, see the header).
 TEST(PhasorSeries, MatchesItsDefinition) {

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <string_view>
 
+#include "cosim/model_cache.h"
 #include "cosim/model_loader.h"
 
 namespace ahcsim {
@@ -121,7 +122,7 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
   if (!config_.controller) throw ConfigError("simulation: no controller");
   CheckModelFile(config_.model_path);
   ClearMujocoWarning();
-  const LoadedModels models = LoadModels(config_.model_path, config_.strip_visual_elements);
+  const LoadedModels models = LoadModelsShared(config_.model_path, config_.strip_visual_elements);
   const std::string load_warning = LastMujocoWarning();
   model_ = models.physics;
   render_model_ = models.full;
@@ -205,14 +206,11 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
     command_adr_ = cylinder().state_adr + command_slot;
     if (const int blocking = cylinder().impl->InputIndex("blocking_valve"); blocking >= 0)
       blocking_adr_ = cylinder().state_adr + blocking;
-    if (coupling_) {
-      // The tracking target is referred to the tip's height at t = 0.
-      mjData* scratch = MakeData();
-      tip_z0_m_ = scratch->site_xpos[3 * tip_site_ + 2];
-      mj_deleteData(scratch);
-    }
     {
-      mjData* scratch = MakeData();  // the stroke and the joint inertia at t = 0
+      mjData* scratch = MakeData();  // the state at t = 0 (one mjData: each clears its arena)
+      // The tracking target is referred to the tip's height at t = 0.
+      if (coupling_) tip_z0_m_ = scratch->site_xpos[3 * tip_site_ + 2];
+      // The stroke and the joint inertia at t = 0.
       std::string problem;
       for (const auto& p : plugins_) {
         problem = p.impl->TimestepProblem(model_, scratch, config_.timestep_s);

@@ -78,11 +78,11 @@ template <class V>
   for (int c = 0; c < channels; ++c) rate[c] = Total<V>(sum[c]);
 }
 
-// s_c = Σ Re(C z), s̈_c = −Σ ω² Re(C z) with Re(C z) = C_r z_r − C_i z_i (a resync step: the
-// phasors are then recomputed directly).
+// s_c = Σ Re(C z), s̈_c = −Σ ω² Re(C z) with Re(C z) = C_r z_r − C_i z_i; then z ← z·R.
 template <class V>
 [[gnu::always_inline]] inline void ValueKernel(const Block* blocks, std::size_t n, int channels,
-                                               const double* z, double* value, double* accel) {
+                                               double* z, bool rotate, double* value,
+                                               double* accel) {
   constexpr int kParts = kLanes / kWidth<V>;
   V xs[PhasorSeries::kMaxChannels][kParts] = {}, as[PhasorSeries::kMaxChannels][kParts] = {};
   for (std::size_t b = 0; b < n; ++b, z += 2 * kLanes) {
@@ -100,80 +100,35 @@ template <class V>
         xs[c][p] += re;
         as[c][p] += w2 * re;
       }
-    }
-  }
-  for (int c = 0; c < channels; ++c) {
-    value[c] = Total<V>(xs[c]);
-    accel[c] = Total<V>(as[c]);
-  }
-}
-
-// ValueKernel, z ← z·R, then RateKernel on the rotated phasors, in one pass over the blocks:
-// the same operations on the same values in the same order (so the same bits), with each
-// block's coefficients and phasors loaded once instead of twice.
-template <class V>
-[[gnu::always_inline]] inline void ValueRateKernel(const Block* blocks, std::size_t n, int channels,
-                                                   double* z, double* value, double* accel,
-                                                   double* next_rate) {
-  constexpr int kParts = kLanes / kWidth<V>;
-  V xs[PhasorSeries::kMaxChannels][kParts] = {}, as[PhasorSeries::kMaxChannels][kParts] = {},
-    rs[PhasorSeries::kMaxChannels][kParts] = {};
-  for (std::size_t b = 0; b < n; ++b, z += 2 * kLanes) {
-    const Block& k = blocks[b];
-    for (int p = 0; p < kParts; ++p) {
-      const int o = p * kWidth<V>;
-      V zr, zi, w, w2, rr, ri, cr, ci;
-      Load(zr, z + o);
-      Load(zi, z + kLanes + o);
-      Load(w, k.minus_omega + o);
-      Load(w2, k.minus_omega2 + o);
-      Load(rr, k.rot_re + o);
-      Load(ri, k.rot_im + o);
-      const V zr_next = zr * rr - zi * ri;
-      const V zi_next = zr * ri + zi * rr;
-      Store<V>(z + o, zr_next);
-      Store<V>(z + kLanes + o, zi_next);
-      for (int c = 0; c < channels; ++c) {
-        Load(cr, k.c_re[c] + o);
-        Load(ci, k.c_im[c] + o);
-        const V re = cr * zr - ci * zi;
-        xs[c][p] += re;
-        as[c][p] += w2 * re;
-        rs[c][p] += w * (cr * zi_next + ci * zr_next);
+      if (rotate) {
+        V rr, ri;
+        Load(rr, k.rot_re + o);
+        Load(ri, k.rot_im + o);
+        Store<V>(z + o, zr * rr - zi * ri);
+        Store<V>(z + kLanes + o, zr * ri + zi * rr);
       }
     }
   }
   for (int c = 0; c < channels; ++c) {
     value[c] = Total<V>(xs[c]);
     accel[c] = Total<V>(as[c]);
-    next_rate[c] = Total<V>(rs[c]);
   }
 }
 
 void RateSse2(const Block* b, std::size_t n, int ch, const double* z, double* rate) {
   RateKernel<V2>(b, n, ch, z, rate);
 }
-void ValueSse2(const Block* b, std::size_t n, int ch, const double* z, double* value,
+void ValueSse2(const Block* b, std::size_t n, int ch, double* z, bool rotate, double* value,
                double* accel) {
-  ValueKernel<V2>(b, n, ch, z, value, accel);
+  ValueKernel<V2>(b, n, ch, z, rotate, value, accel);
 }
 __attribute__((target("avx2"))) void RateAvx2(const Block* b, std::size_t n, int ch,
                                               const double* z, double* rate) {
   RateKernel<V4>(b, n, ch, z, rate);
 }
-__attribute__((target("avx2"))) void ValueAvx2(const Block* b, std::size_t n, int ch,
-                                               const double* z, double* value, double* accel) {
-  ValueKernel<V4>(b, n, ch, z, value, accel);
-}
-
-void ValueRateSse2(const Block* b, std::size_t n, int ch, double* z, double* value, double* accel,
-                   double* next_rate) {
-  ValueRateKernel<V2>(b, n, ch, z, value, accel, next_rate);
-}
-__attribute__((target("avx2"))) void ValueRateAvx2(const Block* b, std::size_t n, int ch, double* z,
-                                                   double* value, double* accel,
-                                                   double* next_rate) {
-  ValueRateKernel<V4>(b, n, ch, z, value, accel, next_rate);
+__attribute__((target("avx2"))) void ValueAvx2(const Block* b, std::size_t n, int ch, double* z,
+                                               bool rotate, double* value, double* accel) {
+  ValueKernel<V4>(b, n, ch, z, rotate, value, accel);
 }
 
 bool CpuHasAvx2() {
@@ -257,14 +212,9 @@ void PhasorSeries::Step(std::int64_t k, std::span<double> state, double* value, 
   }
   const bool resync = (k + 1) % resync_steps_ == 0;
   const auto& b = data_->blocks;
-  if (resync) {
-    (avx2_ ? ValueAvx2 : ValueSse2)(b.data(), b.size(), channels_, z, value, accel);
-    ExactPhasors(k + 1, z);
-    Rate(z, next_rate);
-  } else {
-    (avx2_ ? ValueRateAvx2 : ValueRateSse2)(b.data(), b.size(), channels_, z, value, accel,
-                                            next_rate);
-  }
+  (avx2_ ? ValueAvx2 : ValueSse2)(b.data(), b.size(), channels_, z, !resync, value, accel);
+  if (resync) ExactPhasors(k + 1, z);
+  Rate(z, next_rate);
   state[kCachedStepPlusOne] = static_cast<double>(k + 2);
   for (int c = 0; c < channels_; ++c) state[kCachedRate + c] = next_rate[c];
 }

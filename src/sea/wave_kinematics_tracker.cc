@@ -89,25 +89,36 @@ template <class V>
   return Total<V>(eta);
 }
 
-// e^y by its Taylor polynomial to y^8 (first omitted term below 6e-18 for |y| <= kMaxIncrement).
+// E ← E·e^{k δz}, Taylor to (k δz)^8 (first omitted term below 6e-18).
 template <class V>
-[[gnu::always_inline]] inline void TaylorExp(V& e, const V& y) {  // out-parameter: see Load
-  e = 1.0 +
-      y * (1.0 +
-           y * (1.0 / 2.0 +
-                y * (1.0 / 6.0 +
-                     y * (1.0 / 24.0 +
-                          y * (1.0 / 120.0 +
-                               y * (1.0 / 720.0 + y * (1.0 / 5040.0 + y * (1.0 / 40320.0))))))));
+[[gnu::always_inline]] inline void DepthKernel(const Block* blocks, std::size_t n, double* p,
+                                               double dz) {
+  constexpr int kParts = kLanes / kWidth<V>;
+  for (std::size_t b = 0; b < n; ++b, p += kPerBlock) {
+    for (int part = 0; part < kParts; ++part) {
+      const int o = part * kWidth<V>;
+      V k, e_up;
+      Load(k, blocks[b].k + o);
+      Load(e_up, p + 2 * kLanes + o);
+      const V y = k * dz;
+      const V e =
+          1.0 +
+          y * (1.0 +
+               y * (1.0 / 2.0 +
+                    y * (1.0 / 6.0 +
+                         y * (1.0 / 24.0 +
+                              y * (1.0 / 120.0 + y * (1.0 / 720.0 + y * (1.0 / 5040.0 +
+                                                                         y * (1.0 / 40320.0))))))));
+      Store(p + 2 * kLanes + o, e_up * e);
+    }
+  }
 }
 
 // The per-component terms of WaveField::Kinematics with cos θ, sin θ = Re P, Im P and
 // e^{k z} = E; out = (u_x, u_y, u_z, a_x, a_y, a_z).
-// With kScaleDepth, each block's E is first multiplied by e^{k δz} (E ← E·e^{k δz}, as before in
-// its own pass over the blocks; the same operations, so the same bits).
-template <class V, bool kScaleDepth>
-[[gnu::always_inline]] inline void KinematicsKernel(const Block* blocks, std::size_t n, double* p,
-                                                    bool deep, double dz, double* out) {
+template <class V>
+[[gnu::always_inline]] inline void KinematicsKernel(const Block* blocks, std::size_t n,
+                                                    const double* p, bool deep, double* out) {
   constexpr int kParts = kLanes / kWidth<V>;
   V ux[kParts] = {}, uy[kParts] = {}, uz[kParts] = {}, ax[kParts] = {}, ay[kParts] = {},
     az[kParts] = {};
@@ -119,14 +130,6 @@ template <class V, bool kScaleDepth>
       Load(re, p + o);
       Load(im, p + kLanes + o);
       Load(e_up, p + 2 * kLanes + o);
-      if constexpr (kScaleDepth) {
-        V kk;
-        Load(kk, k.k + o);
-        V e;
-        TaylorExp(e, kk * dz);
-        e_up = e_up * e;
-        Store(p + 2 * kLanes + o, e_up);
-      }
       Load(scale, k.profile_scale + o);
       Load(a_omega, k.a_omega + o);
       Load(a_omega2, k.a_omega2 + o);
@@ -161,24 +164,23 @@ template <class V, bool kScaleDepth>
 double RotateSse2(const Block* b, std::size_t n, double* p, double dt, double dx, double dy) {
   return RotateKernel<V2>(b, n, p, dt, dx, dy);
 }
-void KinematicsSse2(const Block* b, std::size_t n, double* p, bool deep, double* out) {
-  KinematicsKernel<V2, false>(b, n, p, deep, 0.0, out);
+void DepthSse2(const Block* b, std::size_t n, double* p, double dz) {
+  DepthKernel<V2>(b, n, p, dz);
 }
-void DepthKinematicsSse2(const Block* b, std::size_t n, double* p, bool deep, double dz,
-                         double* out) {
-  KinematicsKernel<V2, true>(b, n, p, deep, dz, out);
+void KinematicsSse2(const Block* b, std::size_t n, const double* p, bool deep, double* out) {
+  KinematicsKernel<V2>(b, n, p, deep, out);
 }
 __attribute__((target("avx2"))) double RotateAvx2(const Block* b, std::size_t n, double* p,
                                                   double dt, double dx, double dy) {
   return RotateKernel<V4>(b, n, p, dt, dx, dy);
 }
-__attribute__((target("avx2"))) void KinematicsAvx2(const Block* b, std::size_t n, double* p,
-                                                    bool deep, double* out) {
-  KinematicsKernel<V4, false>(b, n, p, deep, 0.0, out);
+__attribute__((target("avx2"))) void DepthAvx2(const Block* b, std::size_t n, double* p,
+                                               double dz) {
+  DepthKernel<V4>(b, n, p, dz);
 }
-__attribute__((target("avx2"))) void DepthKinematicsAvx2(const Block* b, std::size_t n, double* p,
-                                                         bool deep, double dz, double* out) {
-  KinematicsKernel<V4, true>(b, n, p, deep, dz, out);
+__attribute__((target("avx2"))) void KinematicsAvx2(const Block* b, std::size_t n, const double* p,
+                                                    bool deep, double* out) {
+  KinematicsKernel<V4>(b, n, p, deep, out);
 }
 
 }  // namespace
@@ -282,12 +284,8 @@ WaveKinematics WaveKinematicsTracker::Kinematics(double z_m, std::span<double> s
   const auto& blocks = data_->blocks;
   const double z_eval_m = EvaluationDepth_m(z_m, state[kEta]);
   const double dz = z_eval_m - state[kDepth];
-  double sums[6];
-  const bool deep = std::isinf(depth_m_);
   if (state[kDepthValid] == 1.0 && k_max_ * std::abs(dz) <= kMaxIncrement) {
-    // E ← E·e^{k δz} and the sums in one pass.
-    (avx2_ ? DepthKinematicsAvx2 : DepthKinematicsSse2)(blocks.data(), blocks.size(), p, deep, dz,
-                                                        sums);
+    (avx2_ ? DepthAvx2 : DepthSse2)(blocks.data(), blocks.size(), p, dz);
   } else {
     double* q = p;
     for (const Blocks::Block& b : blocks) {
@@ -295,9 +293,11 @@ WaveKinematics WaveKinematicsTracker::Kinematics(double z_m, std::span<double> s
       q += kPerBlock;
     }
     state[kDepthValid] = 1.0;
-    (avx2_ ? KinematicsAvx2 : KinematicsSse2)(blocks.data(), blocks.size(), p, deep, sums);
   }
   state[kDepth] = z_eval_m;
+  double sums[6];
+  (avx2_ ? KinematicsAvx2 : KinematicsSse2)(blocks.data(), blocks.size(), p, std::isinf(depth_m_),
+                                            sums);
   WaveKinematics out{};
   for (int i = 0; i < 3; ++i) {
     out.velocity_m_per_s[i] = sums[i];

@@ -60,9 +60,11 @@ TEST(PhasorSeries, Sse2AndAvx2KernelsAgreeBitForBit) {
     }
 }
 
-// The two-pass recurrence the fused kernel replaced (values and accelerations from z_k, then
-// z ← z·R, then the rates from z_{k+1}), written out lane by lane: four partial sums over blocks of
-// four components, added as (l0 + l1) + (l2 + l3). The one-pass kernel must give the same bits.
+// The recurrence written out lane by lane (values and accelerations from z_k, then z ← z·R, then
+// the rates from z_{k+1}): four partial sums over blocks of four components, added as
+// (l0 + l1) + (l2 + l3). Both kernels must give these bits, so a restructured kernel (a fused
+// one-pass variant was tried and measured slower: 18 vector accumulators spill) cannot change
+// the physics unnoticed.
 std::vector<Out> TwoPassReference(const Series& s, int steps, int resync) {
   constexpr int kLanes = 4;
   const std::size_t n = (s.omega.size() + kLanes - 1) / kLanes * kLanes;
@@ -125,7 +127,7 @@ std::vector<Out> TwoPassReference(const Series& s, int steps, int resync) {
   return out;
 }
 
-TEST(PhasorSeries, OnePassKernelMatchesTheTwoPassRecurrenceBitForBit) {
+TEST(PhasorSeries, KernelsMatchTheLaneByLaneRecurrenceBitForBit) {
   const Series s = RandomSeries();
   const auto expected = TwoPassReference(s, 350, 100);
   __builtin_cpu_init();

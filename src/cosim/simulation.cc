@@ -78,15 +78,16 @@ void RefuseLoadWarning(const std::string& path, const std::string& warning) {
                     (line > 0 ? " (line " + std::to_string(line) + ")" : ""));
 }
 
-// A double is ±inf or NaN exactly when all its exponent bits are set; or-ing that test over the
-// bit patterns is one branch-free pass that the compiler vectorises.
+// x − x is +0 (all bits clear) for every finite x and NaN for ±inf and NaN, so or-ing the bit
+// patterns of x − x tests a whole array in one branch-free pass that the compiler vectorises
+// (SSE2 has no 64-bit integer compare for an exponent test).
 bool AllFinite(const double* x, int n) {
-  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
   std::uint64_t bad = 0;
   for (int i = 0; i < n; ++i) {
+    const double zero_if_finite = x[i] - x[i];
     std::uint64_t bits;
-    std::memcpy(&bits, x + i, sizeof bits);
-    bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
+    std::memcpy(&bits, &zero_if_finite, sizeof bits);
+    bad |= bits;
   }
   return bad == 0;
 }

@@ -3,11 +3,14 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <string_view>
 
+#include "cosim/model_cache.h"
 #include "cosim/model_loader.h"
 
 namespace ahcsim {
@@ -75,6 +78,20 @@ void RefuseLoadWarning(const std::string& path, const std::string& warning) {
                     (line > 0 ? " (line " + std::to_string(line) + ")" : ""));
 }
 
+// x − x is +0 (all bits clear) for every finite x and NaN for ±inf and NaN, so or-ing the bit
+// patterns of x − x tests a whole array in one branch-free pass that the compiler vectorises
+// (SSE2 has no 64-bit integer compare for an exponent test).
+bool AllFinite(const double* x, int n) {
+  std::uint64_t bad = 0;
+  for (int i = 0; i < n; ++i) {
+    const double zero_if_finite = x[i] - x[i];
+    std::uint64_t bits;
+    std::memcpy(&bits, &zero_if_finite, sizeof bits);
+    bad |= bits;
+  }
+  return bad == 0;
+}
+
 int IndexOf(const std::vector<SignalSpec>& specs, const std::string& name) {
   for (std::size_t i = 0; i < specs.size(); ++i)
     if (specs[i].name == name) return static_cast<int>(i);
@@ -106,7 +123,7 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
   if (!config_.controller) throw ConfigError("simulation: no controller");
   CheckModelFile(config_.model_path);
   ClearMujocoWarning();
-  const LoadedModels models = LoadModels(config_.model_path, config_.strip_visual_elements);
+  const LoadedModels models = LoadModelsShared(config_.model_path, config_.strip_visual_elements);
   const std::string load_warning = LastMujocoWarning();
   model_ = models.physics;
   render_model_ = models.full;
@@ -188,14 +205,13 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
     if (command_slot < 0)
       throw ConfigError("plugin " + cylinder().spec->name + " has no input spool_command");
     command_adr_ = cylinder().state_adr + command_slot;
-    if (coupling_) {
-      // The tracking target is referred to the tip's height at t = 0.
-      mjData* scratch = MakeData();
-      tip_z0_m_ = scratch->site_xpos[3 * tip_site_ + 2];
-      mj_deleteData(scratch);
-    }
+    if (const int blocking = cylinder().impl->InputIndex("blocking_valve"); blocking >= 0)
+      blocking_adr_ = cylinder().state_adr + blocking;
     {
-      mjData* scratch = MakeData();  // the stroke and the joint inertia at t = 0
+      mjData* scratch = MakeData();  // the state at t = 0 (one mjData: each clears its arena)
+      // The tracking target is referred to the tip's height at t = 0.
+      if (coupling_) tip_z0_m_ = scratch->site_xpos[3 * tip_site_ + 2];
+      // The stroke and the joint inertia at t = 0.
       std::string problem;
       for (const auto& p : plugins_) {
         problem = p.impl->TimestepProblem(model_, scratch, config_.timestep_s);
@@ -408,9 +424,8 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
   if (sampled) {
     command = config_.controller->Command(meas, ctrl_state, controller_period_steps_ * dt);
     // The controller's fail-safe output, where the plant has blocking valves.
-    if (const int blocking = cyl.impl->InputIndex("blocking_valve"); blocking >= 0)
-      d->userdata[cyl.state_adr + blocking] =
-          config_.controller->BlockingValveClosed(ctrl_state) ? 1.0 : 0.0;
+    if (blocking_adr_ >= 0)
+      d->userdata[blocking_adr_] = config_.controller->BlockingValveClosed(ctrl_state) ? 1.0 : 0.0;
   }
 
   if (record) {
@@ -451,17 +466,14 @@ void Simulation::CheckState(const mjData* d, double t_s) const {
       throw DivergenceError(t_s, "MuJoCo reported a bad qpos/qvel/qacc and reset the state" +
                                      (text.empty() ? "" : " (" + OneLine(text) + ")"));
     }
-  for (int i = 0; i < model_->nq; ++i)
-    if (!std::isfinite(d->qpos[i])) throw DivergenceError(t_s, "non-finite qpos");
-  for (int i = 0; i < model_->nv; ++i)
-    if (!std::isfinite(d->qvel[i])) throw DivergenceError(t_s, "non-finite qvel");
+  if (!AllFinite(d->qpos, model_->nq)) throw DivergenceError(t_s, "non-finite qpos");
+  if (!AllFinite(d->qvel, model_->nv)) throw DivergenceError(t_s, "non-finite qvel");
   // Integrated state only: the caches follow from qpos and time (a bad one shows in qacc).
   const int integrated_end =
       coupling_ ? coupling_adr_ + coupling_->integrated_state_size() : coupling_adr_;
-  for (const auto& [begin, end] : {std::pair{0, integrated_end}, {plugins_adr_, model_->nuserdata}})
-    for (int i = begin; i < end; ++i)
-      if (!std::isfinite(d->userdata[i]))
-        throw DivergenceError(t_s, "non-finite plugin, sensor or controller state");
+  if (!AllFinite(d->userdata, integrated_end) ||
+      !AllFinite(d->userdata + plugins_adr_, model_->nuserdata - plugins_adr_))
+    throw DivergenceError(t_s, "non-finite plugin, sensor or controller state");
   const auto s = cylinder().State(d);
   for (int idx : {0, 1})
     if (std::abs(s[idx]) > kPressureBound_Pa)

@@ -12,6 +12,11 @@
   <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler">
     <flag contact="disable"/>
   </option>
+  <!-- No contacts, limits or equality constraints: no step has a constraint row. MuJoCo's
+       defaults (njmax 500, nconmax 100) size a 10 MB stack that every mj_makeData allocates and
+       clears, 20 MB per sweep case; these bounds give 0.2 MB and change no result (a run that
+       ever needed more would log MuJoCo's "constraint buffer full" warning as an event). -->
+  <size njmax="64" nconmax="16"/>
   <!-- Fixed view statistics, so fog and clip distances do not depend on the visual geoms. -->
   <statistic extent="50" center="0 0 -14"/>
   <visual>

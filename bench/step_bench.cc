@@ -4,9 +4,11 @@
 // BM_StepCost/<model>: one benchmark iteration times one batch of kBatchSteps steps of each
 // stage below, interleaved, every batch from the same warmed-up snapshot (mj_copyData), so the
 // ratios between stages come from one run on one machine load. Stages, each adding to the last:
-//   bare        mj_step on the Simulation's own mjModel: no plugin, controller, sensors, vessel
+//   bare        mj_step on the Simulation's own mjModel (the MJCF without its visual-only geoms,
+//               cameras and lights, cosim/model_loader.h): no plugin, controller, sensors, vessel
 //               prescription, hoist line or wave loads (the vessel joints are left free). This is
 //               what the reference numbers ("a bare MuJoCo 2.2.2 step") measure.
+//   bare_mjcf   the same on the MJCF as written (reported as bare_mjcf_us only).
 //   prescribed  the vessel prescribed as the co-simulation does it: motion at t and t + dt,
 //               mj_step1, computed torque, mj_step2 (1-DOF: the heave signal; crane: six RAO
 //               DOFs from the wave components).
@@ -22,12 +24,15 @@
 //
 // BM_Run/<scenario>: `ahcsim run` in-process (RunScenarioCommand, headless, default outputs:
 // CSV at output.rate_hz, summary, plots) into a temporary folder. Counters: realtime_x, the
-// summary's realtime_factor (the step loop with CSV, metrics and plot sampling), and e2e_x,
-// simulated time over the whole command's wall time (model load and plot files included).
+// summary's realtime_factor (the step loop with CSV, metrics and plot sampling, wall time), e2e_x,
+// simulated time over the whole command's wall time (model load and plot files included), and
+// cpu_x, the same over the CPU time of all the process's threads during the command (what the
+// command costs a shared machine).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -48,6 +53,13 @@ namespace {
 
 using namespace ahcsim;
 using Clock = std::chrono::steady_clock;
+
+// CPU time of the whole process (every thread: CSV worker, encoder, llvmpipe for the plots).
+double ProcessSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // CPU time of the calling thread: on a shared machine other jobs stretch the wall time of a batch
 // (descheduling) but hardly its CPU time. The stages are single-threaded.
@@ -101,6 +113,7 @@ class StageRunner {
     const auto warm_steps = std::llround(kWarmUp_s / sim_.timestep_s());
     for (long k = 0; k < warm_steps; ++k) sim_.Step(snapshot_, nullptr);
     work_ = mj_makeData(m_);
+    full_ = mj_makeData(sim_.render_model());
     // The coupled stage keeps its line state at the start of userdata (unused without the
     // plugin and controller): restart it from the snapshot's geometry.
     coupled_snapshot_ = mj_makeData(m_);
@@ -115,6 +128,7 @@ class StageRunner {
     mj_deleteData(snapshot_);
     mj_deleteData(coupled_snapshot_);
     mj_deleteData(work_);
+    mj_deleteData(full_);
   }
   bool crane() const { return coupling_ != nullptr; }
   double dt() const { return sim_.timestep_s(); }
@@ -124,6 +138,17 @@ class StageRunner {
     mj_copyData(work_, m_, snapshot_);
     const double t0 = ThreadSeconds();
     for (int i = 0; i < kBatchSteps; ++i) mj_step(m_, work_);
+    return Seconds(t0);
+  }
+  // The same bare step on the MJCF as written (with its visual-only geoms, cameras and lights).
+  double BareAsWritten() {
+    const mjModel* full = sim_.render_model();
+    mj_resetData(full, full_);
+    mju_copy(full_->qpos, snapshot_->qpos, full->nq);
+    mju_copy(full_->qvel, snapshot_->qvel, full->nv);
+    full_->time = snapshot_->time;
+    const double t0 = ThreadSeconds();
+    for (int i = 0; i < kBatchSteps; ++i) mj_step(full, full_);
     return Seconds(t0);
   }
   double Prescribed(bool with_coupling) {
@@ -201,6 +226,7 @@ class StageRunner {
   mjData* snapshot_ = nullptr;
   mjData* coupled_snapshot_ = nullptr;
   mjData* work_ = nullptr;
+  mjData* full_ = nullptr;
   StepRecord record_;
 };
 
@@ -210,13 +236,15 @@ void BM_StepCost(benchmark::State& state) {
   StageRunner runner(registry, c);
   // One untimed round so every stage has run (caches, lazily sized record vectors).
   runner.Bare();
+  runner.BareAsWritten();
   runner.Prescribed(false);
   if (runner.crane()) runner.Prescribed(true);
   runner.Cosim(false);
   runner.Cosim(true);
-  double bare = 0, prescribed = 0, coupled = 0, cosim = 0, record = 0;
+  double bare = 0, bare_as_written = 0, prescribed = 0, coupled = 0, cosim = 0, record = 0;
   for (auto _ : state) {
     bare += runner.Bare();
+    bare_as_written += runner.BareAsWritten();
     prescribed += runner.Prescribed(false);
     if (runner.crane()) coupled += runner.Prescribed(true);
     const double one_cosim = runner.Cosim(false);
@@ -229,8 +257,10 @@ void BM_StepCost(benchmark::State& state) {
   const auto realtime = [&](double total_s) { return steps * runner.dt() / total_s; };
   auto& k = state.counters;
   k["bare_us"] = per_step_us(bare);
+  k["bare_mjcf_us"] = per_step_us(bare_as_written);
   k["prescribed_us"] = per_step_us(prescribed);
-  if (runner.crane()) k["coupled_us"] = per_step_us(coupled);
+  // Every run of a benchmark must carry the same counters (CSV reporter): NaN for the 1-DOF.
+  k["coupled_us"] = runner.crane() ? per_step_us(coupled) : std::nan("");
   k["cosim_us"] = per_step_us(cosim);
   k["record_us"] = per_step_us(record);
   k["bare_x"] = realtime(bare);
@@ -247,7 +277,7 @@ BENCHMARK(BM_StepCost)
     ->ArgName("model")
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+    ->MinTime(1.0);  // of cosim batches; the five stages together take about five times that
 
 struct RunCase {
   const char* label;
@@ -273,11 +303,13 @@ void BM_Run(benchmark::State& state) {
   RunOptions options;
   options.output_dir = dir.string();
   options.quiet = true;
-  double loop_x = 0, e2e_wall_s = 0, sim_s = 0;
+  double loop_x = 0, e2e_wall_s = 0, e2e_cpu_s = 0, sim_s = 0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
+    const double cpu0 = ProcessSeconds();
     const int status = RunScenarioCommand(scenario, options);
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    e2e_cpu_s += ProcessSeconds() - cpu0;
     if (status != 0) {
       state.SkipWithError("ahcsim run failed");
       break;
@@ -293,6 +325,7 @@ void BM_Run(benchmark::State& state) {
   const auto n = static_cast<double>(state.iterations());
   state.counters["realtime_x"] = loop_x / n;
   state.counters["e2e_x"] = sim_s / e2e_wall_s;
+  state.counters["cpu_x"] = sim_s / e2e_cpu_s;
   state.SetLabel(c.label);
 }
 

@@ -47,7 +47,7 @@ FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, doub
                                const CylinderParams& p, FluidFlows* flows_out,
                                bool with_pressure_valves, Slopes slopes) {
   FluidFlows f{};
-  const double x_v = EffectiveSpool(s, command, p);
+  const double x_v = p.ports_blocked ? 0.0 : EffectiveSpool(s, command, p);
   f.valve = slopes == Slopes::kCompute ? ComputeValveFlows(x_v, s.P_i_Pa, s.P_o_Pa, p.valve)
                                        : ComputeValveFlowRates(x_v, s.P_i_Pa, s.P_o_Pa, p.valve);
   f.Q_leak_m3_per_s = p.C_ip_m3_per_s_Pa * (s.P_i_Pa - s.P_o_Pa);

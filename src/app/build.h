@@ -9,6 +9,7 @@
 
 #include "cosim/simulation.h"
 #include "plugin/registry.h"
+#include "plugins/hydraulic/control/nominal_model.h"
 #include "scenario/scenario.h"
 
 namespace ahcsim {
@@ -24,6 +25,8 @@ SimulationConfig BuildSimulationConfig(const Scenario& scenario);
 
 std::shared_ptr<const HeaveSignal> BuildHeave(const Scenario& scenario);
 std::shared_ptr<const Controller> BuildController(const Scenario& scenario);
+// The controller's own plant model, controller.nominal.*.
+NominalModel BuildNominal(const Scenario& scenario);
 SensorLayerConfig BuildSensors(const Scenario& scenario);
 // Full crane: wave field, RAO vessel motion, hoist line and payload hydrodynamics.
 std::shared_ptr<const SimulationConfig::Crane> BuildCrane(const Scenario& scenario,

@@ -3,10 +3,15 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <string_view>
+
+#include "cosim/model_cache.h"
+#include "cosim/model_loader.h"
 
 namespace ahcsim {
 
@@ -35,7 +40,8 @@ std::string OneLine(std::string text) {
   return text;
 }
 
-mjModel* LoadModel(const std::string& path) {
+// Refuses a model path that is not a readable file before MuJoCo sees it.
+void CheckModelFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError("run.model: " + path + ": is a folder, expected an MJCF (.xml) file");
@@ -43,12 +49,6 @@ mjModel* LoadModel(const std::string& path) {
     throw ConfigError("run.model: " + path + ": no such model file");
   if (!std::filesystem::is_regular_file(path, ec))
     throw ConfigError("run.model: " + path + ": not a regular file, expected an MJCF (.xml) file");
-  char error[1024] = "";
-  ClearMujocoWarning();
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  if (!m)
-    throw ConfigError("run.model: " + path + ": " + OneLine(error[0] ? error : "cannot load"));
-  return m;
 }
 
 // The first line of an MJCF file with a NaN in an attribute value ("nan", "-NaN"), or 0.
@@ -76,6 +76,20 @@ void RefuseLoadWarning(const std::string& path, const std::string& warning) {
   const int line = warning.find("NaN") != std::string::npos ? FirstNanLine(path) : 0;
   throw ConfigError("run.model: " + path + ": MuJoCo: " + OneLine(warning) +
                     (line > 0 ? " (line " + std::to_string(line) + ")" : ""));
+}
+
+// x − x is +0 (all bits clear) for every finite x and NaN for ±inf and NaN, so or-ing the bit
+// patterns of x − x tests a whole array in one branch-free pass that the compiler vectorises
+// (SSE2 has no 64-bit integer compare for an exponent test).
+bool AllFinite(const double* x, int n) {
+  std::uint64_t bad = 0;
+  for (int i = 0; i < n; ++i) {
+    const double zero_if_finite = x[i] - x[i];
+    std::uint64_t bits;
+    std::memcpy(&bits, &zero_if_finite, sizeof bits);
+    bad |= bits;
+  }
+  return bad == 0;
 }
 
 int IndexOf(const std::vector<SignalSpec>& specs, const std::string& name) {
@@ -107,11 +121,17 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
   InstallMujocoErrorHandler();
   if (!config_.heave && !config_.crane) throw ConfigError("simulation: no vessel motion");
   if (!config_.controller) throw ConfigError("simulation: no controller");
-  model_ = LoadModel(config_.model_path);
+  CheckModelFile(config_.model_path);
+  ClearMujocoWarning();
+  const LoadedModels models = LoadModelsShared(config_.model_path, config_.strip_visual_elements);
   const std::string load_warning = LastMujocoWarning();
+  model_ = models.physics;
+  render_model_ = models.full;
   try {
-    model_->opt.timestep = config_.timestep_s;
-    if (!config_.payload_weight) mju_zero3(model_->opt.gravity);
+    for (mjModel* m : {model_, render_model_}) {
+      m->opt.timestep = config_.timestep_s;
+      if (!config_.payload_weight) mju_zero3(m->opt.gravity);
+    }
     payload_body_ = mj_name2id(model_, mjOBJ_BODY, config_.payload_body.c_str());
     if (payload_body_ < 0)
       throw ConfigError(config_.model_path + ": no payload body named '" + config_.payload_body +
@@ -185,14 +205,13 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
     if (command_slot < 0)
       throw ConfigError("plugin " + cylinder().spec->name + " has no input spool_command");
     command_adr_ = cylinder().state_adr + command_slot;
-    if (coupling_) {
-      // The tracking target is referred to the tip's height at t = 0.
-      mjData* scratch = MakeData();
-      tip_z0_m_ = scratch->site_xpos[3 * tip_site_ + 2];
-      mj_deleteData(scratch);
-    }
+    if (const int blocking = cylinder().impl->InputIndex("blocking_valve"); blocking >= 0)
+      blocking_adr_ = cylinder().state_adr + blocking;
     {
-      mjData* scratch = MakeData();  // the stroke and the joint inertia at t = 0
+      mjData* scratch = MakeData();  // the state at t = 0 (one mjData: each clears its arena)
+      // The tracking target is referred to the tip's height at t = 0.
+      if (coupling_) tip_z0_m_ = scratch->site_xpos[3 * tip_site_ + 2];
+      // The stroke and the joint inertia at t = 0.
       std::string problem;
       for (const auto& p : plugins_) {
         problem = p.impl->TimestepProblem(model_, scratch, config_.timestep_s);
@@ -214,12 +233,14 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
                         " Hz into a whole number of steps (valid: " +
                         FormatNumber(1.0 / config_.timestep_s) + " Hz / n for a whole n >= 1)");
   } catch (...) {
+    if (render_model_ != model_) mj_deleteModel(render_model_);
     mj_deleteModel(model_);
     throw;
   }
 }
 
 Simulation::~Simulation() {
+  if (render_model_ != model_) mj_deleteModel(render_model_);
   mj_deleteModel(model_);
 }
 
@@ -399,8 +420,13 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
                                static_cast<std::size_t>(config_.controller->state_size())};
   mjtNum& command = d->userdata[command_adr_];
   if (k == 0) config_.controller->Reset(meas, ctrl_state);
-  if (k % controller_period_steps_ == 0)
+  const bool sampled = k % controller_period_steps_ == 0;
+  if (sampled) {
     command = config_.controller->Command(meas, ctrl_state, controller_period_steps_ * dt);
+    // The controller's fail-safe output, where the plant has blocking valves.
+    if (blocking_adr_ >= 0)
+      d->userdata[blocking_adr_] = config_.controller->BlockingValveClosed(ctrl_state) ? 1.0 : 0.0;
+  }
 
   if (record) {
     const HeaveSample tip = TipHeave(d, vessel);
@@ -415,6 +441,8 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
     cyl.impl->Signals(model_, d, cyl.State(d), record->plugin_signals);
     record->controller_diagnostics.resize(config_.controller->DiagnosticNames().size());
     config_.controller->Diagnostics(ctrl_state, record->controller_diagnostics);
+    record->controller_events.clear();
+    if (sampled) config_.controller->Events(ctrl_state, &record->controller_events);
   }
 
   for (const auto& p : plugins_) p.impl->Compute(model_, d, p.State(d));
@@ -438,17 +466,14 @@ void Simulation::CheckState(const mjData* d, double t_s) const {
       throw DivergenceError(t_s, "MuJoCo reported a bad qpos/qvel/qacc and reset the state" +
                                      (text.empty() ? "" : " (" + OneLine(text) + ")"));
     }
-  for (int i = 0; i < model_->nq; ++i)
-    if (!std::isfinite(d->qpos[i])) throw DivergenceError(t_s, "non-finite qpos");
-  for (int i = 0; i < model_->nv; ++i)
-    if (!std::isfinite(d->qvel[i])) throw DivergenceError(t_s, "non-finite qvel");
+  if (!AllFinite(d->qpos, model_->nq)) throw DivergenceError(t_s, "non-finite qpos");
+  if (!AllFinite(d->qvel, model_->nv)) throw DivergenceError(t_s, "non-finite qvel");
   // Integrated state only: the caches follow from qpos and time (a bad one shows in qacc).
   const int integrated_end =
       coupling_ ? coupling_adr_ + coupling_->integrated_state_size() : coupling_adr_;
-  for (const auto& [begin, end] : {std::pair{0, integrated_end}, {plugins_adr_, model_->nuserdata}})
-    for (int i = begin; i < end; ++i)
-      if (!std::isfinite(d->userdata[i]))
-        throw DivergenceError(t_s, "non-finite plugin, sensor or controller state");
+  if (!AllFinite(d->userdata, integrated_end) ||
+      !AllFinite(d->userdata + plugins_adr_, model_->nuserdata - plugins_adr_))
+    throw DivergenceError(t_s, "non-finite plugin, sensor or controller state");
   const auto s = cylinder().State(d);
   for (int idx : {0, 1})
     if (std::abs(s[idx]) > kPressureBound_Pa)

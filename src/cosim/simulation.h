@@ -28,6 +28,9 @@ namespace ahcsim {
 
 struct SimulationConfig {
   std::string model_path;
+  // Step a copy of the model without its visual-only geoms, cameras and lights (same dynamics,
+  // checked at load; cosim/model_loader.h). Renderers draw render_model().
+  bool strip_visual_elements = true;
   ConfigOverrides plugin_overrides;  // "<instance>:<key>" => value text
   double timestep_s = 1e-3;
   double payload_mass_kg = 0.0;  // 0: keep the model's mass
@@ -85,6 +88,7 @@ struct StepRecord {
   std::vector<double> controller_diagnostics;
   // MuJoCo's warning counters (d->warning[i].number) after the step: a rise is an event.
   std::array<int, mjNWARNING> mujoco_warnings{};
+  std::vector<ControllerEvent> controller_events;  // raised by this step's controller sample
 };
 
 class Simulation {
@@ -95,6 +99,9 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   const mjModel* model() const { return model_; }
+  // The model as written, with every visual element: for renderers only (same qpos layout as
+  // model(); never step it with this Simulation's mjData).
+  const mjModel* render_model() const { return render_model_; }
   // A fresh mjData at t = 0 (caller owns it; free with mj_deleteData).
   mjData* MakeData() const;
   // Resets d to t = 0: initial stroke, vessel at x_h(0), plugin, sensor and controller state.
@@ -138,7 +145,8 @@ class Simulation {
   void CheckState(const mjData* d, double t_s) const;
 
   SimulationConfig config_;
-  mjModel* model_ = nullptr;
+  mjModel* model_ = nullptr;         // physics (possibly stripped)
+  mjModel* render_model_ = nullptr;  // as written; == model_ when nothing was stripped
   std::vector<BoundInstance> plugins_;
   std::size_t cylinder_index_ = 0;
   std::unique_ptr<PrescribedVessel> vessel_;
@@ -155,7 +163,8 @@ class Simulation {
   double x_h0_m_ = 0;  // x_h(0), for the tracking target
   int controller_period_steps_ = 1;
   int sig_x_p_ = 0, sig_v_p_ = 0, sig_P_i_ = 0, sig_P_o_ = 0;
-  int command_adr_ = 0;  // userdata index of the cylinder's spool_command input
+  int command_adr_ = 0;    // userdata index of the cylinder's spool_command input
+  int blocking_adr_ = -1;  // userdata index of its blocking_valve input, -1 if it has none
 };
 
 // Installs a MuJoCo error handler that throws instead of exiting the process, and a warning

@@ -27,14 +27,20 @@ class PrescribedVessel {
   int dof(int i) const { return dof_[i]; }
 
  private:
-  // (M⁻¹)_vv from the factor qLD when the vessel DOFs are the model's leading DOFs 0..n−1 (the
-  // root chain): then mj_solveM on a unit vector e_c touches only the leading block up to its
-  // leading entries, and this repeats exactly those operations (same bits, ~nv/n times less).
-  void LeadingInverseBlock(const mjModel* m, const mjData* d,
-                           double out[kMaxJoints][kMaxJoints + 1]) const;
+  // The leading case (vessel DOFs = the model's DOFs 0..n−1, the root chain): with MuJoCo's
+  // factor M = LᵀDL (L unit lower triangular, nonzero only at ancestors), the leading blocks of L
+  // and D alone give (M⁻¹)_vv = L_vv⁻¹ D_v⁻¹ L_vv⁻ᵀ, so the torque needs no inverse and no
+  // elimination: τ = L_vvᵀ (D_v L_vv a − (L⁻ᵀ f)_v) (docs/performance.md, "computed torque").
+  // (f in y, the factor in d, target a) => τ; y is overwritten with L⁻ᵀ f.
+  void LeadingComputedTorque(const mjModel* m, const mjData* d, double* y, const double* target,
+                             double* tau) const;
 
   int n_ = 0;
   bool leading_ = false;  // dof_[i] == i for every i
+  // For the leading block: per DOF whether it is simple, its qLD address and its ancestors.
+  std::array<bool, kMaxJoints> simple_{};
+  std::array<int, kMaxJoints> madr_{}, ancestor_count_{};
+  std::array<std::array<int, kMaxJoints>, kMaxJoints> ancestors_{};
   std::array<int, kMaxJoints> qpos_adr_{}, dof_{};
 };
 

@@ -1,5 +1,11 @@
 #include "cosim/model_loader.h"
 
+// GCC 12 with -fsanitize=address (tests/ci/sanitizers.sh) warns -Wmaybe-uninitialized inside
+// libstdc++'s std::regex compiler: a false positive, GCC bug 105616. Off for that build only.
+#if defined(__SANITIZE_ADDRESS__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>

@@ -18,7 +18,7 @@ void ApplyPointForce(const mjModel* m, const mjData* d, const double force_N[3],
                              cdof[0] * offset[1] - cdof[1] * offset[0]};
       double sum = 0.0;
       for (int k = 0; k < 3; ++k)
-        if (force_N[k]) sum += (cdof[3 + k] + tmp[k]) * force_N[k];
+        if (force_N[k] != 0.0) sum += (cdof[3 + k] + tmp[k]) * force_N[k];
       qfrc[da] += sum;
     }
   }

@@ -54,6 +54,14 @@
     <!-- A 5 m^3 accumulator bank keeps the support soft (31 kN/m per m^3 at 1 m^3 would swing the
          support force by +-93 kN over the +-3 m stroke, more than the valve can follow). -->
     <numeric name="cylinder:gas_volume_m3" data="5"/>
+    <!-- The stop acts on the 2 t rod (effective inertia 1/(M^-1)_jj = 1906 kg), not on the
+         payload that hangs on the line: 5e7 N/m gives a contact phase w*dt = 0.16 at dt = 1 ms,
+         within the 0.2 that resolves the contact (docs/hydraulics.md "End stops"), and 27 mm of
+         cushion travel at 2 m/s. -->
+    <numeric name="cylinder:end_stop_stiffness_N_per_m" data="5e7"/>
+    <!-- A moderately aerated offshore power pack: 0.5 % free air at atmospheric pressure
+         (docs/hydraulics.md "Effective bulk modulus"). -->
+    <numeric name="cylinder:air_fraction" data="0.005"/>
   </custom>
   <worldbody>
     <light name="sun" directional="true" pos="-20 -60 80" dir="0.3 0.6 -1" castshadow="true"

@@ -5,6 +5,18 @@
 
 namespace ahcsim::hydraulic {
 
+namespace {
+constexpr double kAtmosphere_Pa = 101325.0;
+}  // namespace
+
+double EffectiveBulkModulus_Pa(double P_Pa, const CylinderParams& p) {
+  if (p.air_fraction <= 0.0) return p.beta_Pa;
+  const double P = std::max(P_Pa, p.vapour_pressure_Pa);
+  const double X = p.air_fraction, n = p.air_polytropic_n;
+  const double r = std::pow(kAtmosphere_Pa / P, 1.0 / n);
+  return ((1.0 - X) + X * r) / ((1.0 - X) / p.beta_Pa + X * r / (n * P));
+}
+
 double PistonVolume_m3(double x_p_m, const CylinderParams& p) {
   return p.V_i_dead_m3 + p.A_i_m2 * (0.5 * p.stroke_m + x_p_m);
 }
@@ -67,11 +79,11 @@ FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, doub
   const double V_o = Guarded(RodVolume_m3(x_p, p), p.V_o_dead_m3);
   FluidState d{};
   // Ṗ_i = β/V_i (Q_i − A_i ẋ_p − C_ip (P_i − P_o) − Q_relief,i + Q_anticav,i)
-  d.P_i_Pa = p.beta_Pa / V_i *
+  d.P_i_Pa = EffectiveBulkModulus_Pa(s.P_i_Pa, p) / V_i *
              (f.valve.Q_i_m3_per_s - p.A_i_m2 * v_p - f.Q_leak_m3_per_s - f.Q_relief_i_m3_per_s +
               f.Q_anticav_i_m3_per_s);
   // Ṗ_o = β/V_o (−Q_o + A_o ẋ_p + C_ip (P_i − P_o) − Q_relief,o + Q_anticav,o)
-  d.P_o_Pa = p.beta_Pa / V_o *
+  d.P_o_Pa = EffectiveBulkModulus_Pa(s.P_o_Pa, p) / V_o *
              (-f.valve.Q_o_m3_per_s + p.A_o_m2 * v_p + f.Q_leak_m3_per_s - f.Q_relief_o_m3_per_s +
               f.Q_anticav_o_m3_per_s);
   const double target = p.valve_enabled ? ClampSpool(command, p) : 0.0;
@@ -100,7 +112,7 @@ FluidState FluidDerivative(double x_p, double v_p, const FluidState& s, double c
 }
 
 int ChooseSubsteps(double x_p, const FluidState& s, double command, double dt_s,
-                   const CylinderParams& p) {
+                   const CylinderParams& p, double v_p) {
   FluidFlows f{};
   FluidDerivativeImpl(x_p, 0.0, s, command, p, &f, false, Slopes::kCompute);
   const double V_i = Guarded(PistonVolume_m3(x_p, p), p.V_i_dead_m3);
@@ -109,14 +121,24 @@ int ChooseSubsteps(double x_p, const FluidState& s, double command, double dt_s,
   double conductance_o = std::abs(f.valve.dQo_dPo) + p.C_ip_m3_per_s_Pa;
   // Relief and anti-cavitation valves are integrated implicitly (LinearlyImplicitPressureStep), so
   // their stiff gains do not limit the substep.
-  double lambda = std::max(p.beta_Pa / V_i * conductance_i, p.beta_Pa / V_o * conductance_o);
+  const double beta_i = EffectiveBulkModulus_Pa(s.P_i_Pa, p);
+  const double beta_o = EffectiveBulkModulus_Pa(s.P_o_Pa, p);
+  double lambda = std::max(beta_i / V_i * conductance_i, beta_o / V_o * conductance_o);
   if (p.spool == SpoolDynamics::kFirstOrder)
     lambda = std::max(lambda, 1.0 / p.spool_time_constant_s);
   if (p.spool == SpoolDynamics::kSecondOrder) {
     const double w = p.spool_natural_frequency_rad_per_s, z = p.spool_damping_ratio;
     lambda = std::max(lambda, w * (z + std::sqrt(std::max(0.0, z * z - 1.0)) + 1.0));
   }
-  const double n = std::ceil(lambda * dt_s / p.substep_stiffness_target);
+  // The pressure rate with the piston moving, valve and piston flows together: near the rod end
+  // at several m/s the piston term β·A·|ẋ_p|/V alone would swing P_o by tens of MPa in one
+  // coarse substep, so no substep may move a pressure by more than
+  // substep_max_pressure_change_Pa at the step's starting rate.
+  const FluidState rate = FluidDerivativeImpl(x_p, v_p, s, command, p, nullptr, false);
+  const double pressure_rate_Pa_per_s = std::max(std::abs(rate.P_i_Pa), std::abs(rate.P_o_Pa));
+  const double n = std::max(
+      std::ceil(lambda * dt_s / p.substep_stiffness_target),
+      std::ceil(pressure_rate_Pa_per_s * dt_s / p.substep_max_pressure_change_Pa));
   // A non-finite state or command (a diverging run) gives a NaN λ: one substep; the run's
   // divergence check then stops it. Converting NaN to int would be undefined.
   if (std::isnan(n)) return 1;
@@ -145,47 +167,67 @@ void ApplySpoolLimit(FluidState* s, const CylinderParams& p) {
 // linear in the chamber pressure and very stiff, and while makeup is active the valve's own
 // drain works near Δp → 0 where the orifice slope is steep. A substep in which either valve is
 // open (at its start or on the valve-free RK4 path) is therefore redone for the pressures by
-// linearly implicit Euler on the full equations,
-//   (I − h·J)·ΔP = h·f(P0),  J = ∂f/∂P by central differences,
-// which is L-stable, conserves oil (every flow is evaluated, none clamped) and has the exact
-// steady state f(P) = 0. Substeps with both valves closed keep RK4.
+// implicit (backward) Euler on the full equations, P1 = P0 + h·f(P1), solved by Newton:
+//   (I − h·J(P_k))·ΔP = P0 + h·f(P_k) − P_k,  J = ∂f/∂P by central differences at P_k,
+// from P_0 = the substep's start. The valves' state therefore is the one at the substep's end,
+// not its start, so a makeup valve that opens inside the substep is seen. It is L-stable,
+// conserves oil (every flow is evaluated, none clamped) and has the exact steady state f(P) = 0.
+// Substeps with both valves closed keep RK4.
 bool PressureValvesOpen(double P_Pa, const CylinderParams& p) {
   return (p.relief_enabled && P_Pa > p.relief_pressure_Pa) ||
          (p.anticav_enabled && P_Pa < p.anticav_pressure_Pa);
 }
 
-void LinearlyImplicitPressureStep(FluidState* s, const FluidState& start, double x_mid, double v_p,
-                                  double command, double h, const CylinderParams& p) {
+void ImplicitPressureStep(FluidState* s, const FluidState& start, double x_end, double v_p,
+                          double command, double h, const CylinderParams& p) {
+  constexpr int kMaxNewtonIterations = 6;
   const auto rates = [&](double P_i, double P_o) {
-    FluidState q = start;
+    FluidState q = *s;  // the spool as RK4 left it at the substep's end
     q.P_i_Pa = P_i;
     q.P_o_Pa = P_o;
-    return FluidDerivativeImpl(x_mid, v_p, q, command, p, nullptr, true);
+    return FluidDerivativeImpl(x_end, v_p, q, command, p, nullptr, true);
   };
-  const FluidState f0 = rates(start.P_i_Pa, start.P_o_Pa);
-  const double di = std::max(1.0, 1e-6 * std::abs(start.P_i_Pa));
-  const double dq = std::max(1.0, 1e-6 * std::abs(start.P_o_Pa));
-  const FluidState fi_p = rates(start.P_i_Pa + di, start.P_o_Pa);
-  const FluidState fi_m = rates(start.P_i_Pa - di, start.P_o_Pa);
-  const FluidState fo_p = rates(start.P_i_Pa, start.P_o_Pa + dq);
-  const FluidState fo_m = rates(start.P_i_Pa, start.P_o_Pa - dq);
-  const double J_ii = (fi_p.P_i_Pa - fi_m.P_i_Pa) / (2 * di);
-  const double J_oi = (fi_p.P_o_Pa - fi_m.P_o_Pa) / (2 * di);
-  const double J_io = (fo_p.P_i_Pa - fo_m.P_i_Pa) / (2 * dq);
-  const double J_oo = (fo_p.P_o_Pa - fo_m.P_o_Pa) / (2 * dq);
-  const double a = 1 - h * J_ii, b = -h * J_io, c = -h * J_oi, d = 1 - h * J_oo;
-  const double det = a * d - b * c;
-  const double r_i = h * f0.P_i_Pa, r_o = h * f0.P_o_Pa;
-  s->P_i_Pa = start.P_i_Pa + (d * r_i - b * r_o) / det;
-  s->P_o_Pa = start.P_o_Pa + (a * r_o - c * r_i) / det;
+  double P_i = start.P_i_Pa, P_o = start.P_o_Pa;
+  for (int k = 0; k < kMaxNewtonIterations; ++k) {
+    const FluidState f0 = rates(P_i, P_o);
+    const double di = std::max(1.0, 1e-6 * std::abs(P_i));
+    const double dq = std::max(1.0, 1e-6 * std::abs(P_o));
+    const FluidState fi_p = rates(P_i + di, P_o), fi_m = rates(P_i - di, P_o);
+    const FluidState fo_p = rates(P_i, P_o + dq), fo_m = rates(P_i, P_o - dq);
+    const double J_ii = (fi_p.P_i_Pa - fi_m.P_i_Pa) / (2 * di);
+    const double J_oi = (fi_p.P_o_Pa - fi_m.P_o_Pa) / (2 * di);
+    const double J_io = (fo_p.P_i_Pa - fo_m.P_i_Pa) / (2 * dq);
+    const double J_oo = (fo_p.P_o_Pa - fo_m.P_o_Pa) / (2 * dq);
+    const double a = 1 - h * J_ii, b = -h * J_io, c = -h * J_oi, d = 1 - h * J_oo;
+    const double det = a * d - b * c;
+    const double r_i = start.P_i_Pa + h * f0.P_i_Pa - P_i;
+    const double r_o = start.P_o_Pa + h * f0.P_o_Pa - P_o;
+    const double dP_i = (d * r_i - b * r_o) / det, dP_o = (a * r_o - c * r_i) / det;
+    P_i += dP_i;
+    P_o += dP_o;
+    // Converged when the update is below rounding of the pressures (1e-9 relative, 1 mPa).
+    if (std::abs(dP_i) <= 1e-9 * std::abs(P_i) + 1e-3 &&
+        std::abs(dP_o) <= 1e-9 * std::abs(P_o) + 1e-3)
+      break;
+  }
+  s->P_i_Pa = P_i;
+  s->P_o_Pa = P_o;
+}
+
+// Vapour cavitation: the oil cannot hold tension; below its vapour pressure it boils and the
+// chamber holds at P_vap while a vapour cavity takes the missing volume (docs/hydraulics.md).
+void ApplyVapourFloor(FluidState* s, const CylinderParams& p) {
+  s->P_i_Pa = std::max(s->P_i_Pa, p.vapour_pressure_Pa);
+  s->P_o_Pa = std::max(s->P_o_Pa, p.vapour_pressure_Pa);
 }
 
 }  // namespace
 
 int AdvanceFluid(FluidState* s, double x_start, double v_p, double command, double dt_s,
-                 const CylinderParams& p) {
-  const int n = ChooseSubsteps(x_start + 0.5 * dt_s * v_p, *s, command, dt_s, p);
+                 const CylinderParams& p, PressureExtremes* extremes) {
+  const int n = ChooseSubsteps(x_start + 0.5 * dt_s * v_p, *s, command, dt_s, p, v_p);
   const double h = dt_s / n;
+  PressureExtremes range{std::min(s->P_i_Pa, s->P_o_Pa), std::max(s->P_i_Pa, s->P_o_Pa)};
   for (int k = 0; k < n; ++k) {
     const FluidState start = *s;
     const double x0 = x_start + v_p * h * k;
@@ -204,9 +246,13 @@ int AdvanceFluid(FluidState* s, double x_start, double v_p, double command, doub
     ApplySpoolLimit(s, p);
     if (PressureValvesOpen(start.P_i_Pa, p) || PressureValvesOpen(start.P_o_Pa, p) ||
         PressureValvesOpen(s->P_i_Pa, p) || PressureValvesOpen(s->P_o_Pa, p))
-      LinearlyImplicitPressureStep(s, start, xm, v_p, command, h, p);
+      ImplicitPressureStep(s, start, x1, v_p, command, h, p);
+    ApplyVapourFloor(s, p);
+    range.min_Pa = std::min({range.min_Pa, s->P_i_Pa, s->P_o_Pa});
+    range.max_Pa = std::max({range.max_Pa, s->P_i_Pa, s->P_o_Pa});
   }
   if (p.spool == SpoolDynamics::kNone) s->x_v = EffectiveSpool(*s, command, p);
+  if (extremes) *extremes = range;
   return n;
 }
 

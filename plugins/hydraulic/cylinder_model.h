@@ -12,7 +12,17 @@ enum class SpoolDynamics { kNone, kFirstOrder, kSecondOrder };
 struct CylinderParams {
   double A_i_m2, A_o_m2, stroke_m;
   double V_i_dead_m3, V_o_dead_m3;
-  double beta_Pa;
+  double beta_Pa;  // the oil's own bulk modulus β_oil
+  // Entrained air (docs/hydraulics.md "Effective bulk modulus"): its volume fraction at
+  // atmospheric pressure, 0 = a constant β, and its polytropic exponent.
+  double air_fraction = 0.0;
+  double air_polytropic_n = 1.4;
+  // A chamber never falls below the oil's vapour pressure: below it the oil boils (vapour
+  // cavitation) and the pressure holds while a vapour cavity grows.
+  double vapour_pressure_Pa = 2e3;
+  // Substeps are also chosen so that no chamber pressure moves by more than this per substep at
+  // the step's starting rate, piston flow included (|Ṗ|·h ≤ this).
+  double substep_max_pressure_change_Pa = 1e6;
   double C_ip_m3_per_s_Pa;  // internal (cross-piston) laminar leakage, 0 when switched off
   ValveParams valve;
   bool valve_enabled;  // false: valve blocked (all ports closed)
@@ -47,6 +57,16 @@ struct FluidFlows {
   double Q_anticav_i_m3_per_s, Q_anticav_o_m3_per_s;  // makeup line → chamber
 };
 
+// (P absolute, parameters) => effective bulk modulus of oil with entrained air in Pa:
+//   β_e = [(1−X) + X·r] / [(1−X)/β_oil + X·r/(n·P)],  r = (P_atm/P)^(1/n)   (eq. H7)
+// X the air fraction at P_atm; β_e = β_oil for X = 0, and β_e → n·P as P → 0.
+double EffectiveBulkModulus_Pa(double P_Pa, const CylinderParams& p);
+
+// The extremes of both chamber pressures over every substep of one AdvanceFluid call.
+struct PressureExtremes {
+  double min_Pa, max_Pa;
+};
+
 double PistonVolume_m3(double x_p_m, const CylinderParams& p);  // V_i = V_i,dead + A_i (L/2 + x_p)
 double RodVolume_m3(double x_p_m, const CylinderParams& p);  // V_o = V_o,dead + A_o (L/2 − x_p)
 
@@ -58,12 +78,13 @@ FluidState FluidDerivative(double x_p_m, double v_p_m_per_s, const FluidState& s
 double EffectiveSpool(const FluidState& s, double command, const CylinderParams& p);
 
 // Number of RK4 substeps for one macro step of length dt, from the largest local eigenvalue.
+// The piston's speed v_p adds the piston-driven pressure rate to the rule.
 int ChooseSubsteps(double x_p_m, const FluidState& s, double command, double dt_s,
-                   const CylinderParams& p);
+                   const CylinderParams& p, double v_p_m_per_s = 0.0);
 
 // (state at t, piston moving from x_start at constant ẋ_p over dt) => state at t + dt.
 // Returns the number of substeps used.
 int AdvanceFluid(FluidState* s, double x_start_m, double v_p_m_per_s, double command, double dt_s,
-                 const CylinderParams& p);
+                 const CylinderParams& p, PressureExtremes* extremes = nullptr);
 
 }  // namespace ahcsim::hydraulic

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plugin/joint_inertia.h"
 #include "plugins/hydraulic/cylinder_model.h"
 #include "plugins/hydraulic/friction.h"
 #include "plugins/hydraulic/gas_spring.h"
@@ -38,9 +39,11 @@ NumericAttribute Switch(std::string key, double def, std::string description) {
 // Indices of HydraulicCylinderSpec().signals that Signal reads directly.
 enum SignalIndex : int { kSignalStroke = 0, kSignalStrokeRate = 1, kSignalPi = 2, kSignalPo = 3 };
 
-// Forces along the joint axis (positive = extension = pays line out), in N.
+// Forces along the joint axis (positive = extension = pays line out), in N, and the slope of the
+// stiff ones that the master integrates implicitly.
 struct AxialForces {
   double hydraulic_N = 0, friction_N = 0, drag_N = 0, buoyancy_N = 0, gas_N = 0, end_stop_N = 0;
+  double stiff_damping_N_s_per_m = 0;
   double total() const {
     return hydraulic_N - friction_N + drag_N + buoyancy_N - gas_N + end_stop_N;
   }
@@ -63,6 +66,10 @@ class CylinderInstance final : public PluginInstance {
     return -1;
   }
   std::string TimestepProblem(const mjModel* m, const mjData* d, double dt_s) const override;
+  ImplicitDamping StiffDamping(const mjModel* m, const mjData* d,
+                               std::span<const mjtNum> state) const override {
+    return {dof_adr_, Forces(m, d, state).stiff_damping_N_s_per_m};
+  }
 
  private:
   AxialForces Forces(const mjModel* m, const mjData* d, std::span<const mjtNum> state) const;
@@ -82,7 +89,10 @@ class CylinderInstance final : public PluginInstance {
   FrictionParams friction_{};
   GasSpringParams gas_{};
   double rho_water_, drag_b2_kg_per_m_, drag_d_r_N_s_per_m_, displaced_volume_m3_;
-  double end_stop_stiffness_, end_stop_damping_;
+  // The stop's damping: end_stop_damping_ (N·s/m) when positive, else 2ζ√(k·m_eff) on the
+  // joint's effective inertia m_eff = 1/(M⁻¹)_jj of the step.
+  double end_stop_stiffness_, end_stop_damping_, end_stop_damping_ratio_;
+
   double initial_P_o_fraction_;
   // Plant faults (faults.valve_stuck, faults.supply_loss); negative start: never.
   double valve_stuck_s_, supply_loss_s_, supply_loss_ramp_s_;
@@ -179,6 +189,11 @@ CylinderInstance::CylinderInstance(const mjModel* m, const InstanceConfig& c)
   end_stops_enabled_ = c.Number("end_stops_enabled") > 0.5;
   end_stop_stiffness_ = c.Number("end_stop_stiffness_N_per_m");
   end_stop_damping_ = c.Number("end_stop_damping_N_s_per_m");
+  end_stop_damping_ratio_ = c.Number("end_stop_damping_ratio");
+  cyl_.air_fraction = c.Number("air_fraction");
+  cyl_.air_polytropic_n = c.Number("air_polytropic_n");
+  cyl_.vapour_pressure_Pa = c.Number("vapour_pressure_Pa");
+  cyl_.substep_max_pressure_change_Pa = c.Number("substep_max_pressure_change_Pa");
   initial_P_o_fraction_ = c.Number("initial_P_o_fraction");
   valve_stuck_s_ = c.Number("fault_valve_stuck_s");
   supply_loss_s_ = c.Number("fault_supply_loss_s");
@@ -209,6 +224,8 @@ void CylinderInstance::Reset(const mjModel*, mjData*, std::span<mjtNum> s) const
   s[kStateBlocking] = 0.0;
   s[kStateStuck] = 0.0;
   s[kStateStuckAt] = 0.0;
+  s[kStateMinP] = std::min(s[kStatePi], s[kStatePo]);
+  s[kStateMaxP] = std::max(s[kStatePi], s[kStatePo]);
 }
 
 AxialForces CylinderInstance::Forces(const mjModel* m, const mjData* d,
@@ -231,22 +248,41 @@ AxialForces CylinderInstance::Forces(const mjModel* m, const mjData* d,
         -rho_water_ * displaced_volume_m3_ * (axis[0] * g[0] + axis[1] * g[1] + axis[2] * g[2]);
   }
   if (gas_enabled_) f.gas_N = GasSpringForce_N(x, gas_);
+  if (friction_enabled_) f.stiff_damping_N_s_per_m = FrictionSlope_N_s_per_m(v, friction_);
   if (end_stops_enabled_) {
     const double half = 0.5 * cyl_.stroke_m;
-    // Penalty stop: spring on the penetration, damper only while penetrating; a stop pushes,
-    // it never pulls the piston back in as it leaves.
-    if (x > half)
-      f.end_stop_N = std::min(0.0, -end_stop_stiffness_ * (x - half) - end_stop_damping_ * v);
-    if (x < -half)
-      f.end_stop_N = std::max(0.0, -end_stop_stiffness_ * (x + half) - end_stop_damping_ * v);
+    const double penetration_m = x > half ? x - half : (x < -half ? x + half : 0.0);
+    if (penetration_m != 0.0) {
+      // Kelvin–Voigt stop on the joint's effective inertia of this step (docs/hydraulics.md
+      // "End stops"): the spring explicit, the damper implicit. It pushes, never pulls the
+      // piston back in as it leaves.
+      const double m_eff = 1.0 / JointInverseInertia(m, d, dof_adr_);
+      const double c = end_stop_damping_ > 0.0
+                           ? end_stop_damping_
+                           : 2.0 * end_stop_damping_ratio_ * std::sqrt(end_stop_stiffness_ * m_eff);
+      const double F = -end_stop_stiffness_ * penetration_m - c * v;
+      f.end_stop_N = x > 0 ? std::min(0.0, F) : std::max(0.0, F);
+      if (f.end_stop_N != 0.0) {
+        f.stiff_damping_N_s_per_m += c;
+        // Should the inertia fall during the run below what the explicit spring can carry
+        // (ω·dt ≥ 2 is unstable), the spring goes implicit too for that step: −k·(δ + h·v⁺).
+        const double h = m->opt.timestep;
+        if (end_stop_stiffness_ * h * h / m_eff > kMaxExplicitSpringPhase * kMaxExplicitSpringPhase)
+          f.stiff_damping_N_s_per_m += end_stop_stiffness_ * h;
+      }
+    }
   }
   return f;
 }
 
-// (stroke at t = 0, the joint's generalised inertia M_jj, dt) => "" or why dt is too coarse.
+// (stroke at t = 0, the joint's effective inertia 1/(M⁻¹)_jj, dt) => "" or why dt is too
+// coarse: the oil spring and fluid eigenvalues, then the end stop's contact phase.
 std::string CylinderInstance::TimestepProblem(const mjModel* m, const mjData* d,
                                               double dt_s) const {
-  return hydraulic::TimestepProblem(cyl_, Stroke(d), d->qM[m->dof_Madr[dof_adr_]], dt_s);
+  const double m_eff = 1.0 / JointInverseInertia(m, d, dof_adr_);
+  std::string problem = hydraulic::TimestepProblem(cyl_, Stroke(d), m_eff, dt_s);
+  if (!problem.empty() || !end_stops_enabled_) return problem;
+  return EndStopProblem(end_stop_stiffness_, m_eff, dt_s);
 }
 
 // (qpos, qvel, P_i, P_o) => qfrc_applied along the cylinder joint.
@@ -276,7 +312,10 @@ void CylinderInstance::Advance(const mjModel*, const mjData* d, std::span<mjtNum
     p.spool = SpoolDynamics::kNone;
     command = s[kStateStuckAt];
   }
-  s[kStateSubsteps] = AdvanceFluid(&f, x_start, v, command, dt_s, p);
+  PressureExtremes extremes{};
+  s[kStateSubsteps] = AdvanceFluid(&f, x_start, v, command, dt_s, p, &extremes);
+  s[kStateMinP] = extremes.min_Pa;
+  s[kStateMaxP] = extremes.max_Pa;
   s[kStatePi] = f.P_i_Pa;
   s[kStatePo] = f.P_o_Pa;
   if (s[kStateStuck] != 0.0) {
@@ -320,6 +359,8 @@ void CylinderInstance::Signals(const mjModel* m, const mjData* d, std::span<cons
       s[kStateSubsteps],
       p.valve.P_s_Pa,
       s[kStateBlocking],
+      s[kStateMinP],
+      s[kStateMaxP],
   };
   std::copy(std::begin(values), std::end(values), out.begin());
 }
@@ -364,7 +405,12 @@ PluginSpec HydraulicCylinderSpec() {
       Positive("stroke_m", "m", 7.0, 100, "full stroke L"),
       Positive("V_i_dead_m3", "m^3", 1.15e-2, 100, "piston-side dead volume"),
       Positive("V_o_dead_m3", "m^3", 0.57e-3, 100, "rod-side dead volume"),
-      Positive("beta_Pa", "Pa", 1.4e9, 1e11, "effective bulk modulus"),
+      Positive("beta_Pa", "Pa", 1.4e9, 1e11, "the oil's bulk modulus (effective with no air)"),
+      {"air_fraction", "1", 0.0, 0.0, 0.5, true, true,
+       "entrained air volume fraction at atmospheric pressure; 0 = constant beta_Pa (eq. H7)"},
+      {"air_polytropic_n", "1", 1.4, 1.0, 2.0, true, true, "entrained air's polytropic exponent"},
+      Positive("vapour_pressure_Pa", "Pa", 2e3, 1e5,
+               "oil vapour pressure: a chamber never falls below it (vapour cavitation)"),
       Switch("leakage_enabled", 1, "internal leakage on/off"),
       NonNegative("C_ip_m3_per_s_Pa", "m^3/(s*Pa)", 2.5e-12, 1e-6, "internal leakage coefficient"),
       Switch("valve_enabled", 1, "0 blocks every valve port"),
@@ -405,12 +451,17 @@ PluginSpec HydraulicCylinderSpec() {
       Positive("anticav_gain_m3_per_s_Pa", "m^3/(s*Pa)", 1e-7, 1e-3, "makeup flow per Pa below"),
       Switch("end_stops_enabled", 1, "end stops at both stroke ends on/off"),
       Positive("end_stop_stiffness_N_per_m", "N/m", 1e9, 1e12, "end-stop penalty stiffness"),
-      NonNegative("end_stop_damping_N_s_per_m", "N*s/m", 5e6, 1e10, "end-stop damping"),
+      NonNegative("end_stop_damping_N_s_per_m", "N*s/m", 0, 1e10,
+                  "end-stop damping; 0 = from end_stop_damping_ratio on the effective inertia"),
+      NonNegative("end_stop_damping_ratio", "1", 0.3, 10,
+                  "end-stop damping ratio on the joint's effective inertia 1/(M^-1)_jj"),
       {"initial_P_o_fraction", "1", 0.3, 0.0, 1.0, true, true,
        "initial P_o / P_s; P_i = (A_o/A_i) P_o"},
       {"max_substeps", "1", 200, 1, 100000, true, true,
        "upper bound on pressure substeps per step"},
       Positive("substep_stiffness_target", "1", 0.5, 2.5, "target λ_max·h for the RK4 substeps"),
+      Positive("substep_max_pressure_change_Pa", "Pa", 1e6, 1e9,
+               "largest piston-driven pressure change per substep"),
       // Plant faults (set through the scenario's faults.valve_stuck and faults.supply_loss).
       {"fault_valve_stuck_s", "s", -1, -1, 1e9, true, true,
        "the spool sticks at its position from this time on; < 0: never"},
@@ -440,6 +491,8 @@ PluginSpec HydraulicCylinderSpec() {
       {"substeps", "pressure substeps in the last step"},
       {"P_s_Pa", "supply pressure (falls to P_t after fault_supply_loss_s)"},
       {"blocking_valve", "1: blocking valves closed (fail-safe), 0: open"},
+      {"P_min_substep_Pa", "lowest chamber pressure over the last step's substeps"},
+      {"P_max_substep_Pa", "highest chamber pressure over the last step's substeps"},
   };
   return s;
 }

@@ -17,7 +17,9 @@ enum CylinderState : int {
   kStateBlocking = 6,  // input: 1 closes the blocking (load-holding) valves, 0 opens them
   kStateStuck = 7,     // fault_valve_stuck_s: 1 once the spool has stuck
   kStateStuckAt = 8,   // the spool position it stuck at
-  kCylinderStateSize = 9
+  kStateMinP = 9,      // lowest chamber pressure over the last step's substeps, Pa (diagnostic)
+  kStateMaxP = 10,     // highest chamber pressure over the last step's substeps, Pa (diagnostic)
+  kCylinderStateSize = 11
 };
 
 PluginSpec HydraulicCylinderSpec();

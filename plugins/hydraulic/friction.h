@@ -17,4 +17,9 @@ double StribeckForce_N(double v_m_per_s, const FrictionParams& p);
 // (v) => total friction force opposing motion: b1·v + F_f(v).
 double FrictionForce_N(double v_m_per_s, const FrictionParams& p);
 
+// (v) => max(0, dF/dv): the friction's damping slope, integrated implicitly by the master
+// (docs/hydraulics.md "Stiff elements"). Near v = 0 it is about F_s/v_ε, far above what an
+// explicit step on a light joint can carry. The Stribeck drop's negative slope is left explicit.
+double FrictionSlope_N_s_per_m(double v_m_per_s, const FrictionParams& p);
+
 }  // namespace ahcsim::hydraulic

@@ -53,4 +53,16 @@ std::string TimestepProblem(const CylinderParams& p, double x_p_m, double mass_k
   return {};
 }
 
+std::string EndStopProblem(double k, double m_eff_kg, double dt_s) {
+  const double phase = std::sqrt(k / m_eff_kg) * dt_s;
+  if (phase <= kMaxEndStopPhase) return {};
+  const double k_max = kMaxEndStopPhase * kMaxEndStopPhase * m_eff_kg / (dt_s * dt_s);
+  const double dt_max = kMaxEndStopPhase / std::sqrt(k / m_eff_kg);
+  return "the end stop's contact phase ω·dt = " + FormatNumber(phase) + " exceeds " +
+         FormatNumber(kMaxEndStopPhase) + " (end_stop_stiffness_N_per_m = " + FormatNumber(k) +
+         " N/m on the joint's effective inertia " + FormatNumber(m_eff_kg) +
+         " kg) (valid: end_stop_stiffness_N_per_m in (0, " + FormatNumber(k_max) +
+         "] N/m at this step, or run.timestep_s in (0, " + FormatNumber(dt_max) + "] s)";
+}
+
 }  // namespace ahcsim::hydraulic

@@ -22,6 +22,18 @@ namespace ahcsim::hydraulic {
 
 inline constexpr double kMaxOilSpringPhase = 1.0;    // ω_h·dt
 inline constexpr double kMaxSubstepStiffness = 2.5;  // λ·h
+// 3. The end stop (docs/hydraulics.md "End stops"): its spring is explicit (symplectic, no
+//    numerical loss) and its damper implicit. The contact phase ω_s·dt, ω_s = √(k/m_eff) on the
+//    joint's effective inertia, must stay ≤ 0.2 so that the contact is resolved by about 16
+//    steps and the rebound speed is within 10 % of the design restitution at ζ ≤ 0.3 for any
+//    entry phase. During a run, a stop whose inertia has fallen past ω_s·dt = 1.5 (explicit
+//    spring's stability bound 2, less margin) is integrated implicitly for that step.
+inline constexpr double kMaxEndStopPhase = 0.2;
+inline constexpr double kMaxExplicitSpringPhase = 1.5;
+
+// (stiffness, effective inertia, dt) => "" or why the stop cannot be resolved, naming the key,
+// the value, and the largest stable stiffness and time step.
+std::string EndStopProblem(double stiffness_N_per_m, double m_eff_kg, double dt_s);
 
 // (parameters, stroke x_p, generalised mass) => ω_h in rad/s.
 double OilSpringFrequency_rad_per_s(const CylinderParams& p, double x_p_m, double mass_kg);

@@ -67,6 +67,9 @@ Json MetricsJson(const Metrics& m) {
   j["payload_heave_p2p_m"] = m.payload_heave_p2p_m;
   j["tip_heave_p2p_m"] = m.tip_heave_p2p_m;
   j["peak_pressure_Pa"] = m.peak_pressure_Pa;
+  j["min_pressure_Pa"] = m.min_pressure_Pa;
+  j["run_peak_pressure_Pa"] = m.run_peak_pressure_Pa;
+  j["run_min_pressure_Pa"] = m.run_min_pressure_Pa;
   j["valve_saturation_fraction"] = m.valve_saturation_fraction;
   j["hydraulic_energy_J"] = m.hydraulic_energy_J;
   return j;

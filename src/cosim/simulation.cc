@@ -207,6 +207,8 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
     command_adr_ = cylinder().state_adr + command_slot;
     if (const int blocking = cylinder().impl->InputIndex("blocking_valve"); blocking >= 0)
       blocking_adr_ = cylinder().state_adr + blocking;
+    base_dof_damping_.assign(model_->dof_damping, model_->dof_damping + model_->nv);
+    for (double b : base_dof_damping_) any_base_damping_ = any_base_damping_ || b > 0.0;
     {
       mjData* scratch = MakeData();  // the state at t = 0 (one mjData: each clears its arena)
       // The tracking target is referred to the tip's height at t = 0.
@@ -450,13 +452,56 @@ void Simulation::Step(mjData* d, StepRecord* record) const {
     const CouplingReport rep = coupling_->Apply(model_, d, t, CouplingState(d));
     if (record) record->line = rep;
   }
-  vessel_->ApplyComputedTorque(model_, d, qacc);
+  const bool damping_raised = ApplyVesselTorqueImplicit(d, qacc);
   mj_step2(model_, d);
+  if (damping_raised) RestoreDamping();
   for (const auto& p : plugins_) p.impl->Advance(model_, d, p.State(d), dt);
   if (coupling_) coupling_->AfterStep(model_, d, CouplingState(d));
   if (record)
     for (int w = 0; w < mjNWARNING; ++w) record->mujoco_warnings[w] = d->warning[w].number;
   CheckState(d, t + dt);
+}
+
+bool Simulation::ApplyVesselTorqueImplicit(mjData* d, const double* qacc) const {
+  bool raised = false;
+  for (const auto& p : plugins_) {
+    const PluginInstance::ImplicitDamping s = p.impl->StiffDamping(model_, d, p.State(d));
+    if (s.dof < 0 || !(s.D_N_s_per_m > 0.0)) continue;
+    model_->dof_damping[s.dof] += s.D_N_s_per_m;
+    raised = true;
+  }
+  if (!raised && !any_base_damping_) {
+    vessel_->ApplyComputedTorque(model_, d, qacc);
+    return false;
+  }
+  // MuJoCo's Euler integrates (M + h·D) a = f when any dof_damping is non-zero (mj_Euler,
+  // MuJoCo 2.2.2). The prescribed vessel's torque must be solved with that matrix too, or the
+  // vessel's in-step acceleration misses its target: factor M + h·D in place of M for the
+  // solve, then put M's factor back (mj_step2 and mj_Euler use it).
+  const int nv = model_->nv, nM = model_->nM;
+  const double h = model_->opt.timestep;
+  mjMARKSTACK;
+  mjtNum* qM = mj_stackAlloc(d, nM);
+  mjtNum* qLD = mj_stackAlloc(d, nM);
+  mjtNum* qLDiagInv = mj_stackAlloc(d, nv);
+  mjtNum* qLDiagSqrtInv = mj_stackAlloc(d, nv);
+  mju_copy(qM, d->qM, nM);
+  mju_copy(qLD, d->qLD, nM);
+  mju_copy(qLDiagInv, d->qLDiagInv, nv);
+  mju_copy(qLDiagSqrtInv, d->qLDiagSqrtInv, nv);
+  for (int i = 0; i < nv; ++i) d->qM[model_->dof_Madr[i]] += h * model_->dof_damping[i];
+  mj_factorM(model_, d);
+  vessel_->ApplyComputedTorque(model_, d, qacc);
+  mju_copy(d->qM, qM, nM);
+  mju_copy(d->qLD, qLD, nM);
+  mju_copy(d->qLDiagInv, qLDiagInv, nv);
+  mju_copy(d->qLDiagSqrtInv, qLDiagSqrtInv, nv);
+  mjFREESTACK;
+  return raised;
+}
+
+void Simulation::RestoreDamping() const {
+  mju_copy(model_->dof_damping, base_dof_damping_.data(), model_->nv);
 }
 
 void Simulation::CheckState(const mjData* d, double t_s) const {

@@ -143,6 +143,11 @@ class Simulation {
 
   // Throws DivergenceError at t_s (the step's end) for a state that cannot be continued.
   void CheckState(const mjData* d, double t_s) const;
+  // (forces in d, the plugins' stiff damping) => model_->dof_damping raised for this step's
+  // implicit Euler (M + h·D) a = f, and the vessel's computed torque solved with that same
+  // matrix. Returns whether dof_damping was changed (RestoreDamping puts it back).
+  bool ApplyVesselTorqueImplicit(mjData* d, const double* qacc) const;
+  void RestoreDamping() const;
 
   SimulationConfig config_;
   mjModel* model_ = nullptr;         // physics (possibly stripped)
@@ -163,6 +168,11 @@ class Simulation {
   double x_h0_m_ = 0;  // x_h(0), for the tracking target
   int controller_period_steps_ = 1;
   int sig_x_p_ = 0, sig_v_p_ = 0, sig_P_i_ = 0, sig_P_o_ = 0;
+  // The model's own dof_damping (MJCF and servo keys). Step raises it by the plugins' stiff
+  // damping for mj_step2 and restores it before returning, so the model is the same between
+  // steps; one Simulation must therefore not be stepped from two threads at once.
+  std::vector<double> base_dof_damping_;
+  bool any_base_damping_ = false;
   int command_adr_ = 0;    // userdata index of the cylinder's spool_command input
   int blocking_adr_ = -1;  // userdata index of its blocking_valve input, -1 if it has none
 };

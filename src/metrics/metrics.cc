@@ -16,6 +16,8 @@ MetricsAccumulator::MetricsAccumulator(const Simulation& sim, double settle_s, d
       burst_pressure_Pa_(burst_pressure_Pa),
       sig_P_i_(sim.signal_index("P_i_Pa")),
       sig_P_o_(sim.signal_index("P_o_Pa")),
+      sig_P_min_substep_(sim.signal_index("P_min_substep_Pa")),
+      sig_P_max_substep_(sim.signal_index("P_max_substep_Pa")),
       sig_supply_power_(sim.signal_index("supply_power_W")),
       sig_relief_(sim.signal_index("Q_relief_m3_per_s")),
       sig_anticav_(sim.signal_index("Q_anticav_m3_per_s")),
@@ -102,23 +104,33 @@ void MetricsAccumulator::Add(const StepRecord& r) {
   const double err = s[sig_x_p_] - r.tracking_target_m;
   err_max_ = std::max(err_max_, std::abs(err));
   err_sq_ += err * err;
-  peak_P_ = std::max({peak_P_, s[sig_P_i_], s[sig_P_o_]});
+  peak_P_ = std::max({peak_P_, s[sig_P_i_], s[sig_P_o_], s[sig_P_max_substep_]});
+  min_P_ = std::min({min_P_, s[sig_P_i_], s[sig_P_o_], s[sig_P_min_substep_]});
   if (std::abs(r.command) >= spool_limit_ * (1.0 - 1e-9)) ++saturated_;
   energy_J_ += s[sig_supply_power_] * dt_s_;  // ∫ P_s·Q_supply dt
 }
 
 // Pressures are absolute (docs/hydraulics.md): below 0 Pa the oil would be in tension, which a
 // liquid cannot hold; above the burst bound a real circuit would have failed.
+// The substep extremes are those of the step that led to this record's state (the step that
+// left t − dt), so every substep of the run is checked.
 void MetricsAccumulator::CheckPressureBounds(const StepRecord& r) {
-  const double P_i = r.plugin_signals[sig_P_i_], P_o = r.plugin_signals[sig_P_o_];
+  const auto& s = r.plugin_signals;
+  const double P_i = s[sig_P_i_], P_o = s[sig_P_o_];
+  const double P_low = std::min({P_i, P_o, s[sig_P_min_substep_]});
+  const double P_high = std::max({P_i, P_o, s[sig_P_max_substep_]});
+  run_min_P_ = std::min(run_min_P_, P_low);
+  run_peak_P_ = std::max(run_peak_P_, P_high);
   const auto text = [](double P, const char* name, const std::string& bound) {
     return std::string(name) + " = " + FormatNumber(P) + " Pa, " + bound;
   };
   // The detail text is built only at an onset (no per-step strings).
-  Onset(std::min(P_i, P_o) < 0.0, &in_vacuum_, r.time_s, "pressure_bound",
-        [&] { return text(std::min(P_i, P_o), P_i < P_o ? "P_i" : "P_o", "below 0 Pa absolute"); });
-  Onset(std::max(P_i, P_o) > burst_pressure_Pa_, &in_burst_, r.time_s, "pressure_bound", [&] {
-    return text(std::max(P_i, P_o), P_i > P_o ? "P_i" : "P_o",
+  Onset(P_low < 0.0, &in_vacuum_, r.time_s, "pressure_bound", [&] {
+    return text(P_low, P_low == P_i ? "P_i" : (P_low == P_o ? "P_o" : "a chamber (substep)"),
+                "below 0 Pa absolute");
+  });
+  Onset(P_high > burst_pressure_Pa_, &in_burst_, r.time_s, "pressure_bound", [&] {
+    return text(P_high, P_high == P_i ? "P_i" : (P_high == P_o ? "P_o" : "a chamber (substep)"),
                 "above the burst bound " + FormatNumber(burst_pressure_Pa_) + " Pa");
   });
 }
@@ -146,6 +158,8 @@ void MetricsAccumulator::CheckMujocoWarnings(const StepRecord& r) {
 Metrics MetricsAccumulator::Result() const {
   Metrics m;
   m.samples = n_;
+  m.run_min_pressure_Pa = run_min_P_ < 1e300 ? run_min_P_ : 0.0;
+  m.run_peak_pressure_Pa = run_peak_P_ > -1e300 ? run_peak_P_ : 0.0;
   if (n_ == 0) return m;
   const double n = static_cast<double>(n_);
   const auto stddev = [n](double sum, double sq) {
@@ -161,6 +175,7 @@ Metrics MetricsAccumulator::Result() const {
   m.max_tracking_error_m = err_max_;
   m.rms_tracking_error_m = std::sqrt(err_sq_ / n);
   m.peak_pressure_Pa = peak_P_;
+  m.min_pressure_Pa = min_P_;
   m.valve_saturation_fraction = static_cast<double>(saturated_) / n;
   m.hydraulic_energy_J = energy_J_;
   return m;

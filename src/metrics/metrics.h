@@ -24,7 +24,12 @@ struct Metrics {
   double rms_tracking_error_m = 0;
   double payload_heave_p2p_m = 0;
   double tip_heave_p2p_m = 0;
+  // Chamber pressure extremes over every pressure substep (not only at step or output samples):
+  // inside the metrics window, and over the whole run.
   double peak_pressure_Pa = 0;
+  double min_pressure_Pa = 0;
+  double run_peak_pressure_Pa = 0;
+  double run_min_pressure_Pa = 0;
   double valve_saturation_fraction = 0;
   double hydraulic_energy_J = 0;  // ∫ P_s·Q_supply dt
   std::int64_t samples = 0;       // steps inside the metrics window
@@ -63,7 +68,7 @@ class MetricsAccumulator {
   void CheckMujocoWarnings(const StepRecord& r);
 
   double settle_s_, spool_limit_, dt_s_, burst_pressure_Pa_;
-  int sig_P_i_, sig_P_o_, sig_supply_power_, sig_relief_, sig_anticav_, sig_end_stop_, sig_x_p_,
+  int sig_P_i_, sig_P_o_, sig_P_min_substep_, sig_P_max_substep_, sig_supply_power_, sig_relief_, sig_anticav_, sig_end_stop_, sig_x_p_,
       sig_v_p_;
   bool in_end_stop_ = false, in_relief_ = false, in_cavitation_ = false, in_slack_ = false,
        in_snap_ = false, in_vacuum_ = false, in_burst_ = false;
@@ -75,7 +80,8 @@ class MetricsAccumulator {
   std::int64_t n_ = 0, saturated_ = 0;
   double payload_min_ = 1e300, payload_max_ = -1e300, tip_min_ = 1e300, tip_max_ = -1e300;
   double payload_sum_ = 0, payload_sq_ = 0, tip_sum_ = 0, tip_sq_ = 0;
-  double err_max_ = 0, err_sq_ = 0, peak_P_ = 0, energy_J_ = 0;
+  double err_max_ = 0, err_sq_ = 0, peak_P_ = 0, min_P_ = 1e300, energy_J_ = 0;
+  double run_peak_P_ = -1e300, run_min_P_ = 1e300;
   double payload_ref_ = 0, tip_ref_ = 0;  // first window sample, to keep sums well conditioned
 };
 

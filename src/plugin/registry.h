@@ -125,6 +125,19 @@ class PluginInstance {
                                       double /*dt_s*/) const {
     return {};
   }
+  // (qpos, qvel, state, M's factor after mj_step1) => the slope −∂F/∂v of this instance's stiff
+  // velocity-dependent forces on one DOF, which the master integrates implicitly through
+  // MuJoCo's Euler damping, (M + h·D) a = f (docs/hydraulics.md "Stiff elements"). The force
+  // Compute adds stays the explicit F(x, v); the implicit part adds −h·D·a. Not part of
+  // upstream's mjpPlugin; the default has none.
+  struct ImplicitDamping {
+    int dof = -1;
+    double D_N_s_per_m = 0;
+  };
+  virtual ImplicitDamping StiffDamping(const mjModel* /*m*/, const mjData* /*d*/,
+                                       std::span<const mjtNum> /*state*/) const {
+    return {};
+  }
 };
 
 struct PluginSpec {

@@ -81,11 +81,12 @@ TEST(CranePhysics, SmallAnglePendulumPeriodWithin1Percent) {
 
 TEST(CranePhysics, VerticalLineSpringFrequencyWithin2Percent) {
   // 60 m line, 50 t in air: ω = √(EA/(L m)) = 10 rad/s. The compensator's oil column is made
-  // 70× stiffer than the line (β = 1e11 Pa) so the rod does not add a series spring (it would
-  // shift ω by −0.6%); the line's damping ratio is 0.025 (shift 0.03%). Tolerance 2%.
+  // 70× stiffer than the line (β = 1e11 Pa, no entrained air) so the rod does not add a series
+  // spring (it would shift ω by −0.6%); the line's damping ratio is 0.025 (shift 0.03%).
+  // Tolerance 2%.
   const auto registry = ahcsim::MakeDefaultRegistry();
   const double L = 60.0, EA = 3e8, m = 50000.0;
-  auto run = InAir(registry, L, {"plant.beta_Pa=1e11"});
+  auto run = InAir(registry, L, {"plant.beta_Pa=1e11", "plant.air_fraction=0"});
   run->d->qvel[run->payload_dof + 2] = 0.05;
   std::vector<double> z;
   const double dt = run->sim->timestep_s();

@@ -22,8 +22,10 @@ const std::vector<std::string> kBeamSea = {"vessel.rao_file=../models/rao/generi
 TEST(Crane, VesselFollowsThePrescribedMotionAfterEachStep) {
   // Tolerance: 1 mm and 0.01° (issue 4). The step integrates the computed-torque acceleration,
   // so after mj_step2 the joints sit at x + dt·v(t+dt) while the prescription is x(t+dt): the
-  // difference is O(dt²·a) ≈ 1e-6 m here, far inside the tolerance; and qacc must equal the
-  // target exactly up to round-off, with the line and the compensator loading the vessel.
+  // difference is O(dt²·a) ≈ 1e-6 m here, far inside the tolerance; and the acceleration the
+  // integrator applied, (v(t+dt) − v(t))/dt, must equal the target up to round-off, with the
+  // line and the compensator loading the vessel. MuJoCo's Euler integrates the crane's servo
+  // and stiff-element damping implicitly, (M + h·D) a = f, so this is not d->qacc (M⁻¹ f).
   const auto registry = ahcsim::MakeDefaultRegistry();
   const auto sim = CraneSim(registry, kBeamSea);
   const auto& crane = *sim->config().crane;
@@ -40,7 +42,8 @@ TEST(Crane, VesselFollowsThePrescribedMotionAfterEachStep) {
       const double q = d->qpos[m->jnt_qposadr[jid]];
       const double target = j < 3 ? next.position_m[j] : next.euler_rad[j - 3];
       const double acc_target = (next.velocity[j] - now.velocity[j]) / dt;
-      worst_acc = std::max(worst_acc, std::abs(d->qacc[m->jnt_dofadr[jid]] - acc_target));
+      const double acc_applied = (d->qvel[m->jnt_dofadr[jid]] - now.velocity[j]) / dt;
+      worst_acc = std::max(worst_acc, std::abs(acc_applied - acc_target));
       if (j < 3)
         worst_m = std::max(worst_m, std::abs(q - target));
       else

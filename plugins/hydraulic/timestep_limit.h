@@ -6,7 +6,7 @@
 //     stability limit, where the oscillator's discrete frequency is within 5 % of ω_h
 //     (2·asin(ω_h·dt/2)/dt = 1.047 ω_h at ω_h·dt = 1).
 //     ω_h = √(K_h/m), K_h = β (A_i²/V_i + A_o²/V_o)   (docs/hydraulics.md eq. C2.2),
-//     at the stroke the run starts from; m is the joint's generalised inertia M_jj.
+//     at the stroke the run starts from; m is the joint's effective inertia 1/(M⁻¹)_jj.
 //  2. The pressure substeps. The parameter-fixed eigenvalues of the fluid ODE (spool dynamics,
 //     cross-piston leakage β·C_ip/V) must be resolved within max_substeps with λ·h ≤ 2.5, the
 //     largest substep_stiffness_target and just under RK4's real-axis stability bound 2.785.

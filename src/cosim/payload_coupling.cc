@@ -1,6 +1,8 @@
 #include "cosim/payload_coupling.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "cosim/point_force.h"
 #include "plugin/registry.h"
@@ -67,6 +69,40 @@ void PayloadCoupling::Reset(const mjModel* m, mjData* d, std::span<double> state
   line_.Reset(a, b, state.first(line_.state_size()));
   for (int i = 0; i < kLagSlots; ++i) state[line_.state_size() + i] = 0.0;
   for (double& c : Cache(state)) c = 0.0;  // no previous wave query
+}
+
+namespace {
+
+// (site) => the vertical translational inertia a force at the site accelerates, 1/(J_z M⁻¹ J_zᵀ).
+double SiteVerticalInertia_kg(const mjModel* m, mjData* d, int site) {
+  std::vector<mjtNum> jacp(3 * m->nv), row(m->nv), minv_row(m->nv);
+  mj_jacSite(m, d, jacp.data(), nullptr, site);
+  for (int i = 0; i < m->nv; ++i) row[i] = jacp[2 * m->nv + i];
+  mj_solveM(m, d, minv_row.data(), row.data(), 1);
+  double inverse = 0;
+  for (int i = 0; i < m->nv; ++i) inverse += row[i] * minv_row[i];
+  return 1.0 / inverse;
+}
+
+}  // namespace
+
+std::string PayloadCoupling::TimestepProblem(const mjModel* m, mjData* d, double dt_s) const {
+  constexpr double kMaxEndCouplingPhase = 1.0;  // half the explicit coupling's limit 2
+  const struct {
+    const char* end;
+    double mass_kg;
+  } ends[] = {{"the rod end", SiteVerticalInertia_kg(m, d, rod_site_)},
+              {"the payload", m->body_mass[payload_body_]}};
+  for (const auto& e : ends) {
+    const double omega = line_.EndCouplingOmega_rad_per_s(e.mass_kg);
+    if (omega * dt_s <= kMaxEndCouplingPhase) continue;
+    return "its end segment on " + std::string(e.end) + " (" +
+           FormatNumber(e.mass_kg) + " kg effective) has ω·dt = " + FormatNumber(omega * dt_s) +
+           ", above " + FormatNumber(kMaxEndCouplingPhase) + " (valid: run.timestep_s in (0, " +
+           FormatNumber(kMaxEndCouplingPhase / omega) + "] s, or a softer line.EA_N or fewer " +
+           "line.segments)";
+  }
+  return {};
 }
 
 CouplingReport PayloadCoupling::Apply(const mjModel* m, mjData* d, double t,

@@ -58,6 +58,11 @@ class PayloadCoupling {
   // After mj_step2: stores the payload's acceleration for the lagged added-mass term.
   void AfterStep(const mjModel* m, const mjData* d, std::span<double> state) const;
   int payload_body() const { return payload_body_; }
+  // (model, data at t = 0 after mj_forward, dt) => "" or why the line's explicit end coupling is
+  // unstable for the inertia it acts on: ω_c·dt ≤ 1 at each end (HoistLine::
+  // EndCouplingOmega_rad_per_s), with the payload's mass at B and, at A, the rod site's
+  // effective vertical inertia 1/(J M⁻¹ Jᵀ) (docs/hydraulics.md "Stiff elements").
+  std::string TimestepProblem(const mjModel* m, mjData* d, double dt_s) const;
 
  private:
   static constexpr int kLagSlots = 3;

@@ -223,6 +223,12 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
           break;
         }
       }
+      if (problem.empty() && coupling_) {
+        problem = coupling_->TimestepProblem(model_, scratch, config_.timestep_s);
+        if (!problem.empty())
+          problem = "run.timestep_s: " + FormatNumber(config_.timestep_s) +
+                    " s is too coarse for the hoist line: " + problem;
+      }
       mj_deleteData(scratch);
       if (!problem.empty()) throw ConfigError(problem);
     }

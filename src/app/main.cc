@@ -1,8 +1,9 @@
-// ahcsim command-line interface: run, render, info, sweep, merge.
+// ahcsim command-line interface: run, converge, render, info, regress, sweep, merge.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "app/build.h"
+#include "app/converge_command.h"
 #include "app/info.h"
 #include "app/interrupt.h"
 #include "app/regress_command.h"
@@ -25,6 +26,19 @@ int main(int argc, char** argv) {
   run->add_flag("-q,--quiet", quiet, "no progress line or final summary line");
   bool video = false;
   run->add_flag("--video", video, "also write DIR/video.mp4 (as output.video = true)");
+
+  ahcsim::ConvergeOptions converge_options;
+  CLI::App* converge = app.add_subcommand(
+      "converge", "Run a scenario at dt, dt/2, dt/4 and compare the results (docs/convergence.md)");
+  converge->add_option("scenario", converge_options.scenario_path, "scenario TOML file")
+      ->required();
+  converge->add_option("--set", converge_options.sets, "override a scenario key, as for run")
+      ->take_all();
+  converge->add_option("--factors", converge_options.factors,
+                       "time-step divisors, increasing whole numbers (default 1,2,4)");
+  converge->add_option("-o,--output", converge_options.output_dir,
+                       "output folder (default renders/<scenario>/converge/)");
+  converge->add_flag("-q,--quiet", converge_options.quiet, "no level lines and no table");
 
   std::string still_output;
   double still_time_s = 0;
@@ -80,6 +94,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("regress")) return ahcsim::RegressCommand(regress_options);
   if (app.got_subcommand("sweep")) return ahcsim::SweepCommand(sweep_options);
   if (app.got_subcommand("merge")) return ahcsim::MergeCommand(merge_options);
+  if (app.got_subcommand("converge")) return ahcsim::ConvergeCommand(converge_options);
   try {
     const ahcsim::Scenario scenario = ahcsim::LoadScenarioFile(scenario_path, sets);
     if (app.got_subcommand("render"))

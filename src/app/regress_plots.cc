@@ -16,29 +16,6 @@ constexpr std::array<float, 3> kCurrent{1.0f, 0.56f, 0.1f};
 constexpr std::array<float, 3> kDifference{0.85f, 0.2f, 0.2f};
 constexpr std::array<float, 3> kWorst{0.6f, 0.6f, 0.64f};
 
-// 10^(3n) that brings the largest magnitude into [1, 1000).
-double EngineeringScale(double max_abs) {
-  if (!(max_abs > 0) || !std::isfinite(max_abs)) return 1.0;
-  const double n = std::floor(std::log10(max_abs) / 3.0);
-  return std::pow(10.0, 3.0 * n);
-}
-
-std::string ScaleText(double scale) {
-  if (scale == 1.0) return "";
-  return " [x 1e" + std::to_string(static_cast<int>(std::lround(std::log10(scale)))) + "]";
-}
-
-ChartSeries EnvelopeSeries(const std::string& name, std::array<float, 3> rgb,
-                           const std::vector<double>& t, const std::vector<double>& v, double t0,
-                           double t1, double scale) {
-  MinMaxEnvelope env(t0, t1, kBins);
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= t0 && t[k] <= t1 && std::isfinite(v[k])) env.Add(t[k], v[k]);
-  ChartSeries s{name, rgb, {}, {}};
-  env.Points(&s.x, &s.y, 1.0 / scale);
-  return s;
-}
-
 double MaxAbs(const std::vector<double>& v) {
   double m = 0;
   for (const double x : v)
@@ -61,22 +38,23 @@ std::vector<LineChart> OverlayCharts(const OverlayPlotRequest& r) {
 
   const double scale = EngineeringScale(std::max(MaxAbs(gv), MaxAbs(cv)));
   LineChart overlay;
-  overlay.title = r.case_name + ": " + r.column + ", golden and current" + ScaleText(scale);
+  overlay.title =
+      r.case_name + ": " + r.column + ", golden and current" + EngineeringScaleText(scale);
   overlay.x_label = "time [s]";
   overlay.legend_headroom = 0.3;
   // mjr_figure draws line 0 last: the golden series on top of the current one.
-  overlay.series = {EnvelopeSeries("golden", kGolden, g.time_s, gv, t0, t1, scale),
-                    EnvelopeSeries("current", kCurrent, c.time_s, cv, t0, t1, scale)};
+  overlay.series = {EnvelopeSeries("golden", kGolden, g.time_s, gv, t0, t1, scale, kBins),
+                    EnvelopeSeries("current", kCurrent, c.time_s, cv, t0, t1, scale, kBins)};
 
   const double diff_scale = EngineeringScale(MaxAbs(diff));
   LineChart difference;
   difference.title =
-      r.column + ": current - golden" + ScaleText(diff_scale) +
+      r.column + ": current - golden" + EngineeringScaleText(diff_scale) +
       (r.start_s > t0 ? ", compared from t = " + FormatNumber(r.start_s) + " s" : "");
   difference.x_label = "time [s]";
   difference.legend_headroom = 0.3;
   difference.series = {
-      EnvelopeSeries("current - golden", kDifference, g.time_s, diff, t0, t1, diff_scale)};
+      EnvelopeSeries("current - golden", kDifference, g.time_s, diff, t0, t1, diff_scale, kBins)};
   // The worst sample: a vertical stroke from zero to the largest difference.
   for (std::size_t k = 0; k < diff.size(); ++k)
     if (g.time_s[k] == r.worst_time_s) {

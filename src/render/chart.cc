@@ -159,4 +159,26 @@ void MinMaxEnvelope::Points(std::vector<float>* x, std::vector<float>* y, double
   }
 }
 
+double EngineeringScale(double max_abs) {
+  if (!(max_abs > 0) || !std::isfinite(max_abs)) return 1.0;
+  const double n = std::floor(std::log10(max_abs) / 3.0);
+  return std::pow(10.0, 3.0 * n);
+}
+
+std::string EngineeringScaleText(double scale) {
+  if (scale == 1.0) return "";
+  return " [x 1e" + std::to_string(static_cast<int>(std::lround(std::log10(scale)))) + "]";
+}
+
+ChartSeries EnvelopeSeries(const std::string& name, std::array<float, 3> rgb,
+                           const std::vector<double>& t, const std::vector<double>& v, double t0,
+                           double t1, double scale, int bins) {
+  MinMaxEnvelope env(t0, t1, bins);
+  for (std::size_t k = 0; k < t.size() && k < v.size(); ++k)
+    if (t[k] >= t0 && t[k] <= t1 && std::isfinite(v[k])) env.Add(t[k], v[k]);
+  ChartSeries s{name, rgb, {}, {}};
+  env.Points(&s.x, &s.y, 1.0 / scale);
+  return s;
+}
+
 }  // namespace ahcsim

@@ -75,4 +75,15 @@ class MinMaxEnvelope {
   std::vector<Bin> bins_;
 };
 
+// 10^(3n) that brings the largest magnitude into [1, 1000) (1 for zero or non-finite), and its
+// title suffix (" [x 1e-3]"; "" for 1), so tick labels stay short.
+double EngineeringScale(double max_abs);
+std::string EngineeringScaleText(double scale);
+
+// (t, v) samples within [t0, t1] (non-finite values skipped) as a series of `bins` min/max
+// buckets, values divided by `scale`.
+ChartSeries EnvelopeSeries(const std::string& name, std::array<float, 3> rgb,
+                           const std::vector<double>& t, const std::vector<double>& v, double t0,
+                           double t1, double scale, int bins);
+
 }  // namespace ahcsim

@@ -1,0 +1,189 @@
+#include "app/converge_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/build.h"
+#include "app/converge_plot.h"
+#include "app/interrupt.h"
+#include "app/run.h"
+#include "converge/levels.h"
+#include "converge/study.h"
+#include "io/atomic_file.h"
+#include "io/number_format.h"
+#include "regress/suite.h"
+#include "render/image.h"
+
+namespace ahcsim {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+struct PlannedLevel {
+  int factor = 1;
+  double timestep_s = 0;
+  Scenario scenario;
+};
+
+// Every level's scenario, built and checked before anything runs, so bad input writes nothing.
+// Empty with the one-line message in *error.
+std::vector<PlannedLevel> PlanLevels(const ConvergeOptions& o, const Scenario& base,
+                                     const std::vector<int>& factors, std::string* error) {
+  std::vector<PlannedLevel> levels;
+  const PluginRegistry registry = MakeDefaultRegistry();
+  for (const int f : factors) {
+    std::vector<std::string> sets = o.sets;
+    for (std::string& s : converge::LevelOverrides(base, f)) sets.push_back(std::move(s));
+    const std::string at = " (converge level " + converge::LevelName(f) + ")";
+    try {
+      Scenario s = LoadScenarioFile(o.scenario_path, sets);
+      if (!MakeSimulationOrError(s, registry, error)) {
+        *error += at;
+        return {};
+      }
+      std::int64_t out_every = 0;
+      if (const std::string bad = OutputRateProblem(s, s.Number("run.timestep_s"), &out_every);
+          !bad.empty()) {
+        *error = bad + at;
+        return {};
+      }
+      const double dt = s.Number("run.timestep_s");
+      levels.push_back({f, dt, std::move(s)});
+    } catch (const ScenarioError& e) {
+      *error = e.what() + at;
+      return {};
+    }
+  }
+  return levels;
+}
+
+Json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  return Json::parse(in);
+}
+
+Json HeaderJson(const ConvergeOptions& o, const Scenario& base) {
+  Json j;
+  j["scenario"] = base.name();
+  j["scenario_file"] = base.source_file();
+  j["overrides"] = o.sets;
+  j["base_timestep_s"] = base.Number("run.timestep_s");
+  j["duration_s"] = base.Number("run.duration_s");
+  Json rates = Json::array();
+  for (const converge::PinnedRate& r : converge::PinnedRates(base))
+    rates.push_back({{"key", r.key}, {"rate_hz", r.rate_hz}, {"every_step_pinned", r.every_step}});
+  j["sample_rates"] = rates;
+  return j;
+}
+
+int RunConverge(const ConvergeOptions& o) {
+  std::string error;
+  const std::vector<int> factors = converge::ParseFactors(o.factors, &error);
+  if (factors.empty()) {
+    std::cerr << "ahcsim: " << error << "\n";
+    return 2;
+  }
+  std::vector<PlannedLevel> levels;
+  std::optional<Scenario> base;
+  try {
+    base = LoadScenarioFile(o.scenario_path, o.sets);
+  } catch (const ScenarioError& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 2;
+  }
+  levels = PlanLevels(o, *base, factors, &error);
+  if (levels.empty()) {
+    std::cerr << "ahcsim: " << error << "\n";
+    return 2;
+  }
+  const std::string dir =
+      o.output_dir.empty() ? "renders/" + base->name() + "/converge" : o.output_dir;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    std::cerr << "ahcsim: " << dir << ": cannot create output folder: " << ec.message() << "\n";
+    return 2;
+  }
+
+  InstallInterruptHandlers();
+  std::vector<converge::Level> results;
+  std::vector<std::string> diverged;
+  for (const PlannedLevel& l : levels) {
+    const std::string level_dir = dir + "/" + converge::LevelFolder(l.factor);
+    if (!o.quiet)
+      std::cerr << "ahcsim: converge: " << base->name() << " at " << converge::LevelName(l.factor)
+                << " = " << FormatNumber(l.timestep_s) << " s -> " << level_dir << "/\n";
+    const int status = RunScenarioCommand(l.scenario, {level_dir, true, false});
+    if (status == InterruptExitStatus() && InterruptRequested()) return status;
+    if (status != 0 && status != 3) {
+      std::cerr << "ahcsim: " << o.scenario_path << ": converge level "
+                << converge::LevelName(l.factor) << " failed with status " << status << "\n";
+      return status == 2 ? 2 : 1;
+    }
+    try {
+      results.push_back({l.factor, l.timestep_s, ReadJson(level_dir + "/summary.json")});
+    } catch (const std::exception& e) {
+      std::cerr << "ahcsim: " << e.what() << "\n";
+      return 1;
+    }
+    if (status == 3) diverged.push_back(converge::LevelName(l.factor));
+  }
+
+  converge::Study study = converge::AnalyseLevels(results);
+  for (const std::string& name : diverged)
+    study.failures.insert(study.failures.begin(), "the run at " + name + " diverged");
+  Json j = HeaderJson(o, *base);
+  j.update(converge::StudyJson(study));
+  const int status = !diverged.empty() ? 3 : study.converged() ? 0 : kExitNotConverged;
+  j["verdict"] = !diverged.empty() ? "diverged" : study.converged() ? "converged" : "not converged";
+  j["exit_status"] = status;
+  try {
+    WriteFileAtomically(dir + "/converge.json", j.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 1;
+  }
+  if (!o.quiet) std::cout << converge::StudyReport(study);
+
+  try {
+    std::vector<regress::SeriesTable> tables;
+    for (const PlannedLevel& l : levels)
+      tables.push_back(regress::ReadSeriesCsv(
+          dir + "/" + converge::LevelFolder(l.factor) + "/timeseries.csv", {"payload_z_m"}));
+    std::vector<ConvergePlotLevel> plot;
+    for (std::size_t i = 0; i < levels.size(); ++i)
+      plot.push_back({converge::LevelName(levels[i].factor), &tables[i]});
+    WriteConvergePlot(base->name(), plot, dir);
+  } catch (const RenderError& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return kExitPlotFailed;
+  } catch (const regress::SuiteError& e) {
+    std::cerr << "ahcsim: " << e.what() << "\n";
+    return 1;
+  }
+
+  for (const std::string& f : study.failures)
+    std::cerr << "ahcsim: " << base->name() << ": " << f << "\n";
+  if (status != 0 || !o.quiet)
+    std::cerr << "ahcsim: converge: " << base->name() << ": " << j["verdict"].get<std::string>()
+              << " (" << study.failures.size() << " failures) -> " << dir << "/converge.json\n";
+  return status;
+}
+
+}  // namespace
+
+int ConvergeCommand(const ConvergeOptions& options) {
+  try {
+    return RunConverge(options);
+  } catch (const std::exception& e) {
+    std::cerr << "ahcsim: " << options.scenario_path << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace ahcsim

@@ -1,0 +1,124 @@
+#include "converge/tolerances.h"
+
+#include <cmath>
+
+namespace ahcsim::converge {
+
+namespace {
+
+constexpr double kDefaultRelTol = 0.05;
+
+// The README quotes efficiencies to 4 decimals, errors to 0.1 mm, pressures to 0.01 MPa and
+// energies to 0.01 MJ; a tolerance is a change that would alter a conclusion drawn from those
+// tables, not their last digit.
+std::vector<MetricTolerance> BuildMetricTable() {
+  using K = MetricKind;
+  return {
+      {"compensation_efficiency", K::kExtreme, 2e-3, 0,
+       "1 - p2p ratio: two sampled extremes; 0.2 percentage points is a tenth of the gap "
+       "between DOB-ANCC and PID in the smallest README comparison"},
+      {"compensation_efficiency_rms", K::kIntegral, 1e-3, 0,
+       "1 - sigma ratio: a mean over the window; 0.1 percentage points, half the p2p band as an "
+       "integral is smoother than its extremes"},
+      {"max_tracking_error_m", K::kExtreme, 2e-4, 0.05,
+       "one sampled extreme: 5% plus 0.2 mm, below the 0.1 mm x 2 README resolution on mm-level "
+       "errors"},
+      {"rms_tracking_error_m", K::kIntegral, 1e-4, 0.02,
+       "a mean over the window: 2% plus 0.1 mm (the README's resolution)"},
+      {"payload_heave_p2p_m", K::kExtreme, 1e-3, 0.02,
+       "two sampled extremes of the payload: 2% plus 1 mm"},
+      {"tip_heave_p2p_m", K::kExtreme, 1e-3, 0.005,
+       "the prescribed (1-DOF) or RAO-driven tip: only its sampling moves it, 0.5% plus 1 mm"},
+      {"peak_pressure_Pa", K::kExtreme, 1e5, 0.02,
+       "one sampled extreme of a stiff state: 2% plus 0.1 MPa (0.4 MPa at the 21 MPa supply)"},
+      {"min_pressure_Pa", K::kExtreme, 1e5, 0.05,
+       "the lowest chamber pressure, near the makeup setting: 0.1 MPa plus 5%"},
+      {"valve_saturation_fraction", K::kExtreme, 2e-3, 0.05,
+       "a count of samples at the spool limit (a threshold, not smooth): 0.2% of the window "
+       "plus 5%"},
+      {"hydraulic_energy_J", K::kIntegral, 1e4, 5e-3,
+       "the integral of P_s Q_supply: 0.5% plus 0.01 MJ (the README's resolution)"},
+      {"event_counts", K::kEventCount, 0, 0,
+       "an event that appears or disappears with the step is an artefact: counts must be equal"},
+  };
+}
+
+std::vector<EventTolerance> BuildEventTable() {
+  // 50 ms: a first-order time error of the trajectory moves an onset by O(dt) = ms, and the
+  // nearest unmatched event is taken, so neighbours 30 ms apart (stop chatter) are not confused
+  // unless both move; well below every wave period (8-10 s).
+  constexpr double kWindow_s = 0.05;
+  const std::string shift = "an onset shifted by more than 50 ms is a different event";
+  return {
+      {"end_stop", kWindow_s, true, 0.05, 0.10, "m/s",
+       shift + "; the impact speed is the stop's load: 10% plus 0.05 m/s"},
+      {"relief", kWindow_s, false, 0, 0, "", shift + "; no magnitude is logged"},
+      {"cavitation", kWindow_s, false, 0, 0, "", shift + "; no magnitude is logged"},
+      {"slack_line", kWindow_s, false, 0, 0, "", shift + "; no magnitude is logged"},
+      {"snap_load", kWindow_s, true, 0, 0.10, "N",
+       shift + "; the peak tension is the snap load's severity: 10%"},
+      {"pressure_bound", kWindow_s, true, 1e5, 0.20, "Pa",
+       shift + "; an unphysical pressure, compared loosely (20% plus 0.1 MPa)"},
+      {"mujoco_warning", kWindow_s, false, 0, 0, "", shift},
+      {"divergence", kWindow_s, false, 0, 0, "", shift},
+      {"fault_detected", kWindow_s, false, 0, 0, "",
+       shift + "; the controller samples at its own unchanged rate"},
+      {"safe_state", kWindow_s, false, 0, 0, "",
+       shift + "; the controller samples at its own unchanged rate"},
+  };
+}
+
+}  // namespace
+
+const char* MetricKindName(MetricKind kind) {
+  switch (kind) {
+    case MetricKind::kIntegral:
+      return "integral";
+    case MetricKind::kExtreme:
+      return "extreme";
+    case MetricKind::kEventCount:
+      return "event count";
+  }
+  return "?";
+}
+
+double AllowedChange(const MetricTolerance& tolerance, double finest_value) {
+  return tolerance.abs_tol + tolerance.rel_tol * std::fabs(finest_value);
+}
+
+const std::vector<MetricTolerance>& MetricToleranceTable() {
+  static const std::vector<MetricTolerance> table = BuildMetricTable();
+  return table;
+}
+
+MetricTolerance ToleranceFor(const std::string& metric) {
+  const std::string key =
+      metric.rfind("event_counts.", 0) == 0 ? std::string("event_counts") : metric;
+  for (const MetricTolerance& row : MetricToleranceTable())
+    if (row.metric == key) {
+      MetricTolerance t = row;
+      t.metric = metric;
+      return t;
+    }
+  return {metric, MetricKind::kExtreme, 1e-12, kDefaultRelTol,
+          "not in the tolerance table (src/converge/tolerances.cc): the default 5% band"};
+}
+
+const std::vector<EventTolerance>& EventToleranceTable() {
+  static const std::vector<EventTolerance> table = BuildEventTable();
+  return table;
+}
+
+EventTolerance EventToleranceFor(const std::string& type) {
+  for (const EventTolerance& row : EventToleranceTable())
+    if (row.type == type) return row;
+  return {type,
+          0.05,
+          false,
+          0,
+          0,
+          "",
+          "not in the event table (src/converge/tolerances.cc): the default 50 ms window"};
+}
+
+}  // namespace ahcsim::converge

@@ -45,3 +45,57 @@ if(AHCSIM_BUILD_BENCH)
                    $<TARGET_FILE:ahcsim_bench> ${CMAKE_BINARY_DIR}/bench_csv_union.csv)
   set_tests_properties(bench_csv_union PROPERTIES TIMEOUT 120)
 endif()
+
+# Time-step convergence of the shipped scenarios (docs/convergence.md): `ahcsim converge` at dt
+# and dt/4 (control and sensor rates held); each passes when every summary metric agrees within
+# its stated tolerance and every event matches. Cases that fail today for a reason the test is
+# meant to expose are registered but disabled until AHCSIM_CONVERGE_PENDING is ON (ctest lists
+# them as "Disabled"); docs/convergence.md names each one and why.
+option(AHCSIM_CONVERGE_PENDING "Run the convergence cases that are known to fail today" OFF)
+function(ahcsim_converge_case name scenario labels pending)
+  add_test(NAME converge_${name}
+           COMMAND $<TARGET_FILE:ahcsim> converge ${scenario} --factors 1,4 --quiet
+                   -o ${CMAKE_BINARY_DIR}/converge/${name} ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(converge_${name} PROPERTIES LABELS "${labels}" TIMEOUT 900)
+  if(pending AND NOT AHCSIM_CONVERGE_PENDING)
+    set_tests_properties(converge_${name} PROPERTIES DISABLED TRUE)
+  endif()
+endfunction()
+# 1-DOF cases: the benchmarks (10 s, 20 s) and the fault cases (40 s) at their shipped duration,
+# the 120 s study cases cut to 60 s (the 20 s settling and four sine periods); about a second of
+# CPU each.
+foreach(s bench_locked_valve bench_spool_sine)
+  ahcsim_converge_case(${s} scenarios/${s}.toml "converge" FALSE)
+endforeach()
+foreach(s paper_sine_pid paper_sine_passive paper_sine_dob_ancc_plus paper_random_dob_ancc
+          paper_random_dob_ancc_plus realistic_sea_state4)
+  ahcsim_converge_case(${s} scenarios/${s}.toml "converge" FALSE --set run.duration_s=60)
+endforeach()
+foreach(s mru_bias_drift mru_dropout pressure_transducer stroke_sensor supply_loss valve_stuck)
+  ahcsim_converge_case(faults_${s} scenarios/faults/${s}.toml "converge" FALSE)
+endforeach()
+# Failing today: the tracking error's first-order integration error (1 mm at dt = 1 ms), the
+# PID's cavitation onsets in the random sea, and a negative pressure at t = 6 ms (issue 15 part 2).
+foreach(s paper_sine_dob_ancc paper_random_pid realistic_sine)
+  ahcsim_converge_case(${s} scenarios/${s}.toml "converge;converge_pending" TRUE)
+endforeach()
+# The full crane, pinned to today's stress whatever the defaults become (issue 15 part 4): sea
+# state 4 at heading 150 deg with the rigid (locked) crane to t = 220 s, and at heading 120 deg,
+# Hs 3.0 m, seed 7. Failing today: the end-stop instability on the 2 t rod (issue 15 part 1).
+set(AHCSIM_CRANE_PINS --set run.timestep_s=0.001 --set run.duration_s=220 --set sea.type=ittc
+    --set sea.T1_s=8.8 --set crane.joints=locked --set controller.type=dob_ancc
+    --set line.length_m=60)
+ahcsim_converge_case(crane_sea_state4_heading150 scenarios/crane_sea_state4.toml
+                     "converge;converge_crane" TRUE ${AHCSIM_CRANE_PINS} --set sea.heading_deg=150
+                     --set sea.Hs_m=2.5 --set seed=1)
+ahcsim_converge_case(crane_sea_state4_heading120_hs3_seed7 scenarios/crane_sea_state4.toml
+                     "converge;converge_crane" TRUE ${AHCSIM_CRANE_PINS} --set sea.heading_deg=120
+                     --set sea.Hs_m=3.0 --set seed=7)
+foreach(s crane_sine crane_splash_zone crane_realistic_sine crane_realistic_sea_state4)
+  ahcsim_converge_case(${s} scenarios/${s}.toml "converge;converge_crane" TRUE)
+endforeach()
+ahcsim_converge_case(crane_jonswap scenarios/crane_jonswap.toml "converge;converge_crane" TRUE
+                     --set run.duration_s=120)
+ahcsim_converge_case(faults_crane_valve_stuck scenarios/faults/crane_valve_stuck.toml
+                     "converge;converge_crane" TRUE)

@@ -148,7 +148,11 @@ int RunConverge(const ConvergeOptions& o) {
     std::cerr << "ahcsim: " << e.what() << "\n";
     return 1;
   }
-  if (!o.quiet) std::cout << converge::StudyReport(study);
+  if (!o.quiet)
+    std::cout << "ahcsim converge: " << base->name()
+              << ", dt = " << FormatNumber(base->Number("run.timestep_s")) << " s, "
+              << FormatNumber(base->Number("run.duration_s")) << " s simulated per level\n"
+              << converge::StudyReport(study);
 
   try {
     std::vector<regress::SeriesTable> tables;
@@ -167,8 +171,14 @@ int RunConverge(const ConvergeOptions& o) {
     return 1;
   }
 
-  for (const std::string& f : study.failures)
-    std::cerr << "ahcsim: " << base->name() << ": " << f << "\n";
+  // The first failures on stderr; all of them in converge.json.
+  constexpr std::size_t kPrintedFailures = 12;
+  for (std::size_t i = 0; i < study.failures.size() && i < kPrintedFailures; ++i)
+    std::cerr << "ahcsim: " << base->name() << ": " << study.failures[i] << "\n";
+  if (study.failures.size() > kPrintedFailures)
+    std::cerr << "ahcsim: " << base->name() << ": ... and "
+              << study.failures.size() - kPrintedFailures << " more in " << dir
+              << "/converge.json\n";
   if (status != 0 || !o.quiet)
     std::cerr << "ahcsim: converge: " << base->name() << ": " << j["verdict"].get<std::string>()
               << " (" << study.failures.size() << " failures) -> " << dir << "/converge.json\n";

@@ -268,7 +268,15 @@ std::string StudyReport(const Study& s) {
     out += line;
   }
   out += "  tolerance  order  Richardson      verdict\n";
+  int quiet_counts = 0;
   for (const MetricRow& r : s.metrics) {
+    // Event counts that are 0 at every level and within tolerance: one summary line below.
+    const bool all_zero = std::all_of(r.values.begin(), r.values.end(),
+                                      [](const std::optional<double>& v) { return v && *v == 0; });
+    if (r.tolerance.kind == MetricKind::kEventCount && all_zero && r.within_tolerance) {
+      ++quiet_counts;
+      continue;
+    }
     std::snprintf(line, sizeof line, "%-30s %-11s", r.tolerance.metric.c_str(),
                   MetricKindName(r.tolerance.kind));
     out += line;
@@ -286,6 +294,11 @@ std::string StudyReport(const Study& s) {
                   r.within_tolerance ? "ok" : "EXCEEDED");
     out += line;
   }
+  if (quiet_counts > 0)
+    out += "(" + std::to_string(quiet_counts) + " event types with no event at any level)\n";
+  out +=
+      "d(level): its value minus the previous level's; the tolerance applies to the last one; "
+      "order and Richardson from the three finest levels\n";
   for (const LevelPairEvents& p : s.events) {
     out += "events " + LevelName(s.levels[p.coarse].factor) + " -> " +
            LevelName(s.levels[p.fine].factor) + ": " + std::to_string(p.match.matched.size()) +

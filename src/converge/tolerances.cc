@@ -15,16 +15,15 @@ std::vector<MetricTolerance> BuildMetricTable() {
   using K = MetricKind;
   return {
       {"compensation_efficiency", K::kExtreme, 2e-3, 0,
-       "1 - p2p ratio: two sampled extremes; 0.2 percentage points is a tenth of the gap "
-       "between DOB-ANCC and PID in the smallest README comparison"},
+       "1 - p2p ratio of two sampled extremes: 0.2 percentage points, a tenth of the "
+       "DOB-ANCC to PID gap (2.7 points) on the study's sine"},
       {"compensation_efficiency_rms", K::kIntegral, 1e-3, 0,
-       "1 - sigma ratio: a mean over the window; 0.1 percentage points, half the p2p band as an "
-       "integral is smoother than its extremes"},
+       "1 - sigma ratio, a mean over the window: 0.1 percentage points, half the p2p band (an "
+       "integral is smoother than extremes)"},
       {"max_tracking_error_m", K::kExtreme, 2e-4, 0.05,
-       "one sampled extreme: 5% plus 0.2 mm, below the 0.1 mm x 2 README resolution on mm-level "
-       "errors"},
+       "one sampled extreme: 5%, plus 0.2 mm (twice the README's 0.1 mm resolution)"},
       {"rms_tracking_error_m", K::kIntegral, 1e-4, 0.02,
-       "a mean over the window: 2% plus 0.1 mm (the README's resolution)"},
+       "a mean over the window: 2%, plus 0.1 mm (the README's resolution)"},
       {"payload_heave_p2p_m", K::kExtreme, 1e-3, 0.02,
        "two sampled extremes of the payload: 2% plus 1 mm"},
       {"tip_heave_p2p_m", K::kExtreme, 1e-3, 0.005,

@@ -111,6 +111,33 @@ TEST(ConvergeCli, RecoversFirstOrderOnTheLockedValveBenchmark) {
   EXPECT_EQ(h, 760u);
 }
 
+// A case that does not converge at 1 ms: the study's sine with DOB-ANCC. Its tracking error is
+// millimetres, and the first-order integration error of semi-implicit Euler (the stroke lags
+// its reference by about v·dt/2, ~1 mm at the sine's 1.9 m/s) moves the max error by about
+// 1 mm between dt and dt/4, twice its tolerance (5% + 0.2 mm). The step is pinned so that a
+// finer default cannot make the case pass.
+TEST(ConvergeCli, ExitsWith4WhenAMetricMovesBeyondItsTolerance) {
+  const fs::path dir = FreshDir("exceeds");
+  const Result r = Ahcsim(
+      "converge scenarios/paper_sine_dob_ancc.toml --factors 1,4 --quiet --set "
+      "run.timestep_s=0.001 --set run.duration_s=40 -o " +
+      dir.string());
+  ASSERT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("max_tracking_error_m: changes by"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not converged"), std::string::npos) << r.err;
+  const Json j = Json::parse(Slurp(dir / "converge.json"));
+  EXPECT_EQ(j["verdict"], "not converged");
+  EXPECT_EQ(j["exit_status"], 4);
+  const Json* max_error = Metric(j, "max_tracking_error_m");
+  ASSERT_NE(max_error, nullptr);
+  EXPECT_FALSE((*max_error)["within_tolerance"].get<bool>());
+  const double change = std::fabs((*max_error)["changes"][0].get<double>());
+  EXPECT_GT(change, 1.5 * (*max_error)["tolerance"]["allowed"].get<double>());
+  EXPECT_LT(change, 2e-3);  // an integration error of the order v·dt, not a different motion
+  // The plot is still drawn for a failing study.
+  EXPECT_TRUE(fs::exists(dir / "converge.png"));
+}
+
 // A sensor sampled every macro step (rate_hz = 0) stays at the base level's rate; explicit rates
 // and the controller's are absolute already and pass unchanged.
 TEST(ConvergeLevels, SensorsSampledEveryStepKeepTheBaseRate) {

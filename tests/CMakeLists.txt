@@ -82,7 +82,8 @@ foreach(s paper_sine_dob_ancc paper_random_pid realistic_sine)
 endforeach()
 # The full crane, pinned to today's stress whatever the defaults become (issue 15 part 4): sea
 # state 4 at heading 150 deg with the rigid (locked) crane to t = 220 s, and at heading 120 deg,
-# Hs 3.0 m, seed 7. Failing today: the end-stop instability on the 2 t rod (issue 15 part 1).
+# Hs 3.0 m, seed 7. Failing today: the end-stop instability on the 2 t rod (issue 15 part 1);
+# enable with -DAHCSIM_CONVERGE_PENDING=ON, run with `ctest -L converge_crane`.
 set(AHCSIM_CRANE_PINS --set run.timestep_s=0.001 --set run.duration_s=220 --set sea.type=ittc
     --set sea.T1_s=8.8 --set crane.joints=locked --set controller.type=dob_ancc
     --set line.length_m=60)
@@ -92,10 +93,11 @@ ahcsim_converge_case(crane_sea_state4_heading150 scenarios/crane_sea_state4.toml
 ahcsim_converge_case(crane_sea_state4_heading120_hs3_seed7 scenarios/crane_sea_state4.toml
                      "converge;converge_crane" TRUE ${AHCSIM_CRANE_PINS} --set sea.heading_deg=120
                      --set sea.Hs_m=3.0 --set seed=7)
+# The other crane scenarios converge today (about 3 s of CPU each): run by default.
 foreach(s crane_sine crane_splash_zone crane_realistic_sine crane_realistic_sea_state4)
-  ahcsim_converge_case(${s} scenarios/${s}.toml "converge;converge_crane" TRUE)
+  ahcsim_converge_case(${s} scenarios/${s}.toml "converge;converge_crane" FALSE)
 endforeach()
-ahcsim_converge_case(crane_jonswap scenarios/crane_jonswap.toml "converge;converge_crane" TRUE
+ahcsim_converge_case(crane_jonswap scenarios/crane_jonswap.toml "converge;converge_crane" FALSE
                      --set run.duration_s=120)
 ahcsim_converge_case(faults_crane_valve_stuck scenarios/faults/crane_valve_stuck.toml
-                     "converge;converge_crane" TRUE)
+                     "converge;converge_crane" FALSE)

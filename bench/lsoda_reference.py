@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Reference ODE solver side by side with ahcsim (bench/README.md).
 
-The AHC-1DOF benchmark's 4-state ODE (design.md: x_p, v_p, P_i, P_o) solved by SciPy's LSODA
+The AHC-1DOF benchmark's 4-state ODE (docs/benchmark.md: x_p, v_p, P_i, P_o) solved by SciPy's LSODA
 (scipy.integrate.solve_ivp, the ODEPACK solver with automatic stiff/non-stiff switching), sampled
 at 100 Hz like ahcsim's CSV, for the two benchmark scenarios; then `ahcsim run` on the same
 scenarios. For the spool sine also LSODA with the command sampled and held at 1 kHz, as
@@ -32,7 +32,7 @@ from scipy.integrate import solve_ivp
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-# design.md benchmark parameters.
+# docs/benchmark.md §3 parameters.
 M, A_I, A_O, L = 50000.0, 1.113e-2, 5.6e-3, 7.0
 V_I0, V_O0, BETA, C_IP = 1.15e-2, 0.57e-3, 1.4e9, 2.5e-12
 P_S, P_T, K_V = 21e6, 0.0, 7.3e-6
@@ -45,7 +45,7 @@ def sroot(x):
 
 
 def make_rhs(spool, heave_v, heave_a):
-    """(t, [x_p, v_p, P_i, P_o]) => derivative; the design.md equations."""
+    """(t, [x_p, v_p, P_i, P_o]) => derivative; docs/benchmark.md (B3)-(B8)."""
 
     def rhs(t, s):
         x, v, p_i, p_o = s

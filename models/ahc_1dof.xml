@@ -1,4 +1,4 @@
-<!-- AHC-1DOF benchmark (design.md): a vessel on a prescribed heave joint, the inline
+<!-- AHC-1DOF benchmark (docs/benchmark.md): a vessel on a prescribed heave joint, the inline
      compensating cylinder as a slide joint under it, and a 50 t payload. The cylinder joint axis
      points down, so qpos = x_p (extension pays line out) and payload heave = x_h - x_p + const.
      Gravity is on; the benchmark scenarios switch the payload weight off (plant.payload_weight).

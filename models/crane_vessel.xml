@@ -4,8 +4,8 @@
      the inline compensating cylinder hanging from the boom-tip sheave as a slide joint (its rod
      and hook block move down as it extends: extension pays line out), and a free 50 t subsea
      module carried by the hoist line. Line and hydrodynamic forces are applied by ahcsim's own
-     modules (src/cosim/hoist_line, src/hydro), not by MuJoCo constraints (design.md: a 1000:1
-     mass ratio makes constraints soft). Contacts are off: nothing touches.
+     modules (src/cosim/hoist_line, src/hydro), not by MuJoCo constraints (docs/cosim.md F5: a
+     1000:1 mass ratio makes constraints soft). Contacts are off: nothing touches.
      Frame: x forward, y to port, z up; waterline at z = 0. -->
 <mujoco model="crane_vessel">
   <compiler angle="degree"/>

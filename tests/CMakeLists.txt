@@ -45,3 +45,7 @@ if(AHCSIM_BUILD_BENCH)
                    $<TARGET_FILE:ahcsim_bench> ${CMAKE_BINARY_DIR}/bench_csv_union.csv)
   set_tests_properties(bench_csv_union PROPERTIES TIMEOUT 120)
 endif()
+# Citations stay inside the repository, and every docs/ page a file names exists.
+add_test(NAME docs_citations
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/citations_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs_citations PROPERTIES TIMEOUT 60)

@@ -1,5 +1,6 @@
 // Fluid-power state of the asymmetric cylinder: chamber pressures and spool, integrated over one
-// macro step with the piston motion held to the MuJoCo step (design.md "Co-simulation loop").
+// macro step with the piston motion held to the MuJoCo step (docs/hydraulics.md "Coupling to
+// MuJoCo").
 // Independent of MuJoCo so it can be tested on its own.
 #pragma once
 
@@ -50,7 +51,7 @@ struct FluidFlows {
 double PistonVolume_m3(double x_p_m, const CylinderParams& p);  // V_i = V_i,dead + A_i (L/2 + x_p)
 double RodVolume_m3(double x_p_m, const CylinderParams& p);  // V_o = V_o,dead + A_o (L/2 − x_p)
 
-// (x_p, ẋ_p, state, spool command) => d(state)/dt (design.md chamber continuity, study eq. 4).
+// (x_p, ẋ_p, state, spool command) => d(state)/dt (docs/hydraulics.md (M2), study eq. 4).
 FluidState FluidDerivative(double x_p_m, double v_p_m_per_s, const FluidState& s, double command,
                            const CylinderParams& p, FluidFlows* flows_out);
 

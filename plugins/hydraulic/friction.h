@@ -1,4 +1,5 @@
-// Cylinder friction: viscous b1·v plus the Stribeck curve (design.md; part of the study's Δ).
+// Cylinder friction: viscous b1·v plus the Stribeck curve (docs/hydraulics.md (M6); part of the
+// study's Δ).
 #pragma once
 
 namespace ahcsim::hydraulic {

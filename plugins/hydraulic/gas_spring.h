@@ -1,4 +1,5 @@
-// Passive gas-spring support (design.md): F = p0·A_g·(V_g0 / (V_g0 − A_g·x))^n, opposing extension.
+// Passive gas-spring support (docs/hydraulics.md (M9)): F = p0·A_g·(V_g0 / (V_g0 − A_g·x))^n,
+// opposing extension.
 #pragma once
 
 namespace ahcsim::hydraulic {

@@ -1,4 +1,5 @@
-// Critically centred 4/3 servo valve with turbulent orifices (study eq. 6, design.md "Valve").
+// Critically centred 4/3 servo valve with turbulent orifices (study eq. 6, docs/hydraulics.md
+// (M3)).
 #pragma once
 
 namespace ahcsim::hydraulic {
@@ -12,7 +13,7 @@ struct ValveParams {
 
 struct ValveFlows {
   double Q_i_m3_per_s;       // into the piston chamber
-  double Q_o_m3_per_s;       // out of the rod chamber (design.md sign convention)
+  double Q_o_m3_per_s;       // out of the rod chamber (docs/benchmark.md §1 signs)
   double Q_supply_m3_per_s;  // drawn from the supply line
   double dQi_dPi;            // ∂Q_i/∂P_i, for the substep stiffness estimate
   double dQo_dPo;            // ∂Q_o/∂P_o

@@ -1,22 +1,7 @@
 // Elastic, tension-only hoist line between the compensator rod end A (boom tip) and the payload
-// attachment B, integrated in its own module and coupled to MuJoCo at its end points, as MoorDyn
-// is coupled to its hosts (docs/line.md).
-//
-// Segment law (Kelvin–Voigt, tension only; c is MoorDyn's "BA"):
-//   ε = (ℓ − l)/l,  ε̇ = (ℓ̇ − (1 + ε) l̇)/l,  T = ε > 0 ? max(0, EA·ε + c·ε̇) : 0
-// with ℓ the stretched and l the unstretched segment length (l̇ from the winch).
-//   - segments = 0: one massless spring–damper along the chord A–B (l = L), no line weight.
-//   - segments = N ≥ 1: N equal segments, N − 1 interior nodes of mass ρ_l·L/N each, integrated
-//     by semi-implicit Euler with the axial damper implicit (a block-tridiagonal solve per
-//     substep), in substeps h ≤ safety · 2/ω_max, where ω_max = 2√(EA/(m_node l)) =
-//     (2/l)√(EA/ρ_l) bounds the chain's highest axial mode. A segment that would push after the
-//     solve is switched slack and the substep re-solved. The two end half-segments
-//     (ρ_l L/(2N) each) are not integrated; their (submerged) weight is added to the forces on
-//     A and B. Wet nodes (z < water_surface_z_m) get buoyancy, still-water Morison drag (normal
-//     and tangential) and normal added mass.
-// End points move linearly over the macro step: p(τ) = p + v·τ, τ ∈ [0, dt], v held.
-// State (caller-owned span, e.g. mjData::userdata): [x_1..x_{N−1} (3 each), v_1..v_{N−1}
-// (3 each), L]; state_size() = 6(N − 1) + 1 for N ≥ 1 and 1 for N = 0.
+// attachment B, integrated in its own module and coupled to MuJoCo only at its end points, as
+// MoorDyn is coupled to its hosts. Segment law, discretisation, substeps and the state layout:
+// docs/line.md. State in a caller-owned span (e.g. mjData::userdata), state_size() doubles.
 #pragma once
 
 #include <span>

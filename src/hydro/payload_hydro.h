@@ -1,24 +1,7 @@
-// Hydrostatic and hydrodynamic loads on a lifted subsea payload (docs/hydro.md).
-//
-// The payload is an upright box-like prism of height h and waterplane area A_wp = V/h, whose
-// axes stay aligned with the world (z up). With the submerged fraction s ∈ [0, 1] of that prism
-// under the local wave surface η, the loads are (per world axis i, DNV-RP-N103 Sec. 3–4 style):
-//   buoyancy      F_b   = ρ g V s ẑ                                   (at the centre of buoyancy)
-//   drag          F_d,i = s · (−½ ρ C_d,i A_i |u_r,i| u_r,i − d_i u_r,i),  u_r = v_body − u_water
-//                 (the source study's eq. (3), applied per axis with the vertical and the
-//                  horizontal projected areas; in 1-D heave it is eq. (3) exactly)
-//   Froude–Krylov F_FK,i = ρ V s a_w,i
-//   added mass    F_a,i = m_a,i (a_w,i − a_body,i),  m_a,i = C_a,i ρ V s
-// The added mass grows linearly with the submerged volume through the splash zone.
-//
-// The added-mass reaction −m_a·a_body needs the body's acceleration, which an explicit
-// co-simulation does not know. Two couplings are offered:
-//   - Compute(): force_N excludes −m_a·a_body; the caller adds added_mass_kg to the body's mass.
-//   - ComputeWithLaggedAcceleration(): force_N includes −m_a·a_body with the previous step's
-//     body acceleration. The lag makes the acceleration error evolve as e_{n+1} = −(m_a/m)·e_n,
-//     so it is stable only for m_a < m; the constructor checks this at full submergence when
-//     added_mass_coupling is kLaggedAcceleration.
-// The module holds no integrated state: every call is a pure function of its inputs.
+// Hydrostatic and hydrodynamic loads on a lifted subsea payload: buoyancy, per-axis drag (the
+// study's eq. (3)), Froude–Krylov and added mass, scaled by the submerged fraction, with the
+// two added-mass couplings. Equations, parameters and the m_a < m stability limit of the lagged
+// coupling: docs/hydro.md. No integrated state: every call is a pure function of its inputs.
 #pragma once
 
 namespace ahcsim::hydro {

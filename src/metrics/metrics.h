@@ -1,4 +1,4 @@
-// Run metrics (design.md "Metrics"), computed from ground truth after metrics.settle_s, and the
+// Run metrics (docs/interface.md §3), computed from ground truth after metrics.settle_s, and the
 // event log (end-stop hits, relief, cavitation makeup, divergence) over the whole run.
 #pragma once
 

@@ -1,19 +1,8 @@
 // Sums of harmonics s_c(t) = Σ_k Re(C_kc e^{iω_k t}) and their first two derivatives on the
-// macro-step grid t_k = k·dt, without a sin and cos per component per step. The co-simulation
-// needs the value, rate and acceleration at t_k and the rate at t_{k+1} every step (the vessel's
-// six RAO DOFs, the 1-DOF benchmark's irregular heave).
-//
-// Each component's phasor z_k = e^{iω t_k} advances by the exact rotation R = e^{iω dt}
-// (z_{k+1} = z_k·R), kept in a caller-owned state span (mjData::userdata) with the rates at the
-// cached step, so a step that follows its predecessor evaluates no trigonometric function and
-// the rate at t_{k+1} computed by step k is reused, bit for bit, as the rate at t_k by step
-// k + 1. Every resync_steps steps (and on the first step, or a step out of sequence) the phasors
-// are recomputed directly as cos/sin(ω t), so rounding cannot accumulate beyond one interval:
-// about 1e-14 of the amplitude after 1000 steps; without resync the drift over a 3 h record at
-// 1 ms stays near 1e-10 (tests/sea/phasor_series_test.cc, tests/vessel/).
-//
-// Deterministic: the result at step k depends only on k and the resync rule, so a state copied
-// with the rest of mjData continues bit-identically.
+// macro-step grid t_k = k·dt, advanced by exact phasor rotations instead of a sin and cos per
+// component per step, with a periodic direct resync (docs/performance.md "The sea"). The
+// phasors live in a caller-owned span (mjData::userdata); the result at step k depends only on
+// k and the resync rule, so a copied state continues bit-identically.
 #pragma once
 
 #include <complex>

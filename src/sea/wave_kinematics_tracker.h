@@ -1,20 +1,8 @@
 // WaveField::Elevation_m and ::Kinematics at a point that moves a little every macro step (the
-// payload), without a sin, cos and exp per wave component per step.
-//
-// Per component k the tracker keeps, in a caller-owned state span (mjData::userdata), the phasor
-// P_k = e^{iθ_k} at the last query point and the depth factor E_k = e^{k_k z_e}. A new query
-// (x, y, t) rotates each phasor by δθ_k = ω_k δt − (k_x,k δx + k_y,k δy) and a new evaluation
-// depth multiplies E_k by e^{k_k δz}, with δθ, k δz ≤ kMaxIncrement so that short Taylor
-// polynomials are exact to double precision (truncation below 6e-18, under a twentieth of an
-// ulp of 1). Larger increments, the first query, and the first query in every resync period
-// (resync_period_s of simulated time) evaluate the trigonometric and exponential functions
-// directly, so rounding cannot accumulate beyond one period: about 1e3 steps at a 1 ms step,
-// about 1e-13 of each component's amplitude (tests/sea/wave_kinematics_tracker_test.cc).
-//
-// The direct evaluation has its own phase error: θ = ωt − k·x + φ rounds to an ulp of θ, 4e-12
-// rad at ωt = 2e4 (a 3 h record); within a period the tracker's increments do not lose that.
-// Results are deterministic: the same queries in the same order give the same bits, and a state
-// copied with the rest of mjData continues bit-identically.
+// payload), by phasor and depth-factor increments through Taylor polynomials exact to double
+// precision, with a direct evaluation on large increments and once per resync period
+// (docs/performance.md "The sea"). State in a caller-owned span (mjData::userdata);
+// deterministic, so a copied state continues bit-identically.
 #pragma once
 
 #include <memory>

@@ -1,6 +1,6 @@
 // Vessel motion prescribed on real joints, so bodies carried by the vessel feel the inertial
-// coupling (m·ẍ_h and the rotational terms) through MuJoCo's own dynamics (design.md "Vessel
-// motion"). One joint (the 1-DOF benchmark's heave) or six (surge, sway, heave, roll, pitch, yaw).
+// coupling (m·ẍ_h and the rotational terms) through MuJoCo's own dynamics (docs/cosim.md
+// F4). One joint (the 1-DOF benchmark's heave) or six (surge, sway, heave, roll, pitch, yaw).
 #pragma once
 
 #include <mujoco/mujoco.h>

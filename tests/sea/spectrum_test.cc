@@ -16,7 +16,8 @@ namespace ahcsim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// The paper's sea state 4 (design.md): Hs = 2.5 m, T1 = 8.8 s, peak at 4.85/T1 = 0.551 rad/s.
+// The paper's sea state 4 (docs/sea.md, ITTC): Hs = 2.5 m, T1 = 8.8 s, peak at 4.85/T1 =
+// 0.551 rad/s.
 constexpr double kHs_m = 2.5;
 constexpr double kT1_s = 8.8;
 

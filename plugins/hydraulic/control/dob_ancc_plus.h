@@ -1,19 +1,8 @@
 // dob_ancc_plus: the study's cascade (backstepping) controller made to hold under real sensors,
-// a real valve and a wrong model (issue 9; derivation in docs/dob-ancc-plus.md). The paper-
-// faithful dob_ancc is left untouched for comparison. Four additions:
-//  1. heave prediction (HeavePredictor, §3): a Kalman filter on the dominant wave modes, with
-//     their frequencies identified online, cancels the MRU latency τ_m and filters its noise;
-//  2. actuation-lag compensation (§5): the spool (second order, ω_v, ζ_v) acts as a delay
-//     τ_v = 2ζ_v/ω_v on the slow loops, plus half a controller period for the hold; the control
-//     law is evaluated on the state and reference predicted τ_a = τ_v + T/2 ahead (predictor
-//     feedback), so the spool lag drops out of the feedforward;
-//  3. an extended-state observer (CylinderObserver, §4) on the quantised stroke estimates the
-//     stroke rate and the lumped unmodelled force, replacing the study's observer whose input
-//     (a differentiated stroke) is too noisy;
-//  4. the nominal friction and drag as feedforward (§2), so the observer carries only their
-//     errors.
-// In the full crane the TipReferenced wrapper supplies the crane-tip heave from the MRU heave,
-// roll and pitch; the predictor then runs on that tip heave. Reads only Measurements.
+// a real valve and a wrong model (docs/dob-ancc-plus.md): heave prediction (HeavePredictor),
+// actuation-lag compensation, an extended-state observer on the stroke (CylinderObserver) and
+// the nominal friction and drag as feedforward. The paper-faithful dob_ancc is left untouched
+// for comparison. Reads only Measurements.
 #pragma once
 
 #include <memory>

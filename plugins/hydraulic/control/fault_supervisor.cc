@@ -498,11 +498,11 @@ class FaultSupervisor final : public Controller {
     const double P_i = 0.5 * (y.P_i_Pa + s[kPrevPi]), P_o = 0.5 * (y.P_o_Pa + s[kPrevPo]);
     const double Q_leak = n.C_ip_m3_per_s_Pa * (P_i - P_o);
     const double dPi = (y.P_i_Pa - s[kPrevPi]) / T, dPo = (y.P_o_Pa - s[kPrevPo]) / T;
-    // Orifice pressure drops (design.md "Valve"): x_v >= 0 feeds i from supply and drains o to
+    // Orifice pressure drops (docs/benchmark.md (B5)): x_v >= 0 feeds i from supply and drains o to
     // tank; x_v < 0 the reverse.
     const auto drop_i = [&](double x_v) { return x_v >= 0.0 ? n.P_s_Pa - P_i : P_i - n.P_t_Pa; };
     const auto drop_o = [&](double x_v) { return x_v >= 0.0 ? P_o - n.P_t_Pa : n.P_s_Pa - P_o; };
-    // Continuity (design.md): A_i ẋ_p = Q_i − Q_leak − (V_i/β) Ṗ_i,
+    // Continuity (docs/benchmark.md (B4)): A_i ẋ_p = Q_i − Q_leak − (V_i/β) Ṗ_i,
     //                          A_o ẋ_p = Q_o − Q_leak + (V_o/β) Ṗ_o.
     const double v_i =
         (n.k_v * u * SignedRoot(drop_i(u)) - Q_leak - V_i / n.beta_Pa * dPi) / n.A_i_m2;

@@ -1,21 +1,8 @@
-// Heave predictor of dob_ancc_plus (docs/dob-ancc-plus.md §3): a Kalman filter on a few
-// dominant wave modes whose frequencies are identified online, after Küchler et al. (2011)
-// ("sum of periodic components, parameters identified online, Kalman filter") and Richter et al.
-// (2017). It reads the MRU's (delayed, noisy) heave, heave rate and heave acceleration and
-// returns the heave at any time ahead of its newest data, so a controller can cancel the MRU
-// latency and the actuation lag.
-//
-// Model (eq. P1): x_h = b + Σ_i x_i,  ẋ_i = v_i,  v̇_i = −ω_i² x_i + w_i,  ḃ = w_b
-// Measurements (eq. P2), stamped τ_m (the MRU latency) before the controller clock:
-//   heave = b + Σ x_i + n_x,  rate = Σ v_i + n_v,  accel = −Σ ω_i² x_i + n_a + r_a
-// Frequencies (eq. P3): the decimated, first-differenced heave of N undamped modes obeys the
-// palindromic recursion Π_i (z² − s_i z + 1) d = 0, s_i = 2 cos(ω_i T); its N coefficients are
-// fitted by recursive least squares with forgetting, and the s_i are the roots of a polynomial
-// of degree N (N ≤ 2: closed form).
-// Fixed-point smoother (eq. P4): the state carries h0, the heave at the controller's t = 0, so
-// the reference x_h(t) − x_h(0) does not inherit the noise of the first MRU sample.
-//
-// The object holds configuration only; the filter state lives in a span (mjData::userdata).
+// Heave predictor of dob_ancc_plus: a Kalman filter on a few dominant wave modes whose
+// frequencies are identified online (eqs. P1–P4 of docs/dob-ancc-plus.md §3). It reads the MRU's
+// delayed, noisy heave, heave rate and acceleration and returns the heave at any time ahead of
+// its newest data. The object holds configuration only; the filter state lives in a span
+// (mjData::userdata).
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
 // Closed-form checks of the hydraulic.cylinder plugin inside the MuJoCo co-simulation (issue 2,
 // "Closed form"). Every expected value below is derived in docs/hydraulics.md ("Closed-form
-// results", §C1–§C6) from the design.md equations, written here independently of the plugin's
+// results", §C1–§C6) from the benchmark equations, written here independently of the plugin's
 // code. Each test states its tolerance and why that tolerance is the right one.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -24,7 +24,8 @@
 namespace ahcsim {
 namespace {
 
-// Benchmark parameters of design.md (also the plugin's and models/ahc_1dof.xml's defaults).
+// Benchmark parameters, docs/benchmark.md §3 (also the plugin's and models/ahc_1dof.xml's
+// defaults).
 constexpr double kA_i_m2 = 1.113e-2;
 constexpr double kA_o_m2 = 5.6e-3;
 constexpr double kAlpha = kA_o_m2 / kA_i_m2;  // area ratio α = A_o/A_i = 0.503
@@ -203,7 +204,7 @@ struct SpoolCase {
 };
 
 // Started on the derived steady trajectory (P_i, P_o, ẋ_p set in mjData), the co-simulation must
-// stay on it: the derived state is an exact fixed point of the design.md equations up to the
+// stay on it: the derived state is an exact fixed point of the benchmark equations up to the
 // laminar regularisation of sroot, whose relative flow error δ²/(4Δ²) is < 5e-6 here
 // (δ = 1e4 Pa, every orifice Δp ≥ 2.3 MPa). Anything the integrator added would be a coupling
 // error (e.g. a pressure update on v(t) instead of v(t+dt) leaves the swept volume one step out

@@ -1,5 +1,6 @@
-// Independent reference: a fixed-step RK4 of the design.md 1-DOF ODE, written here without any
-// of the plugin's code, against the MuJoCo co-simulation on both benchmark scenarios.
+// Independent reference: a fixed-step RK4 of the 1-DOF ODE (docs/benchmark.md (B3)–(B8)), written
+// here without any of the plugin's code, against the MuJoCo co-simulation on both benchmark
+// scenarios.
 //
 // Tolerance: 1% RMS of each signal's range (issue 2). The co-simulation differs from the
 // reference by MuJoCo's semi-implicit Euler step (1 ms, ω_h·dt ≈ 0.01–0.04, so phase error
@@ -17,7 +18,7 @@
 
 namespace {
 
-// design.md benchmark parameters, restated here on purpose (not read from the plugin).
+// docs/benchmark.md §3 parameters, restated here on purpose (not read from the plugin).
 struct Bench {
   double m = 50000, A_i = 1.113e-2, A_o = 5.6e-3, L = 7.0, V_i0 = 1.15e-2, V_o0 = 0.57e-3;
   double beta = 1.4e9, C_ip = 2.5e-12, P_s = 21e6, P_t = 0, k_v = 7.3e-6;

@@ -9,7 +9,7 @@
 namespace ahcsim::hydraulic {
 namespace {
 
-// Benchmark parameters (design.md), second-order spool at 15 Hz / ζ = 0.7.
+// Benchmark parameters (docs/benchmark.md §3), second-order spool at 15 Hz / ζ = 0.7.
 CylinderParams Benchmark() {
   CylinderParams p{};
   p.A_i_m2 = 1.113e-2;

@@ -1,5 +1,5 @@
 // Closed-loop tests of the DOB-ANCC and PID controllers on an independent model of the AHC-1DOF
-// benchmark (design.md "Conventions for the hydraulics"), integrated here with fixed-step RK4.
+// benchmark (docs/benchmark.md, eqs. (B1)–(B8)), integrated here with fixed-step RK4.
 // The plant below shares no code with the plugin's plant; the controllers see only
 // Measurements built (ideally) from its state.
 #include <gtest/gtest.h>
@@ -172,8 +172,8 @@ struct RunOptions {
   double controller_dt_s = 1e-3;
   // Plant RK4 steps per controller period: 10 (0.1 ms). Results agree to 4 digits for 5..40.
   int substeps = 10;
-  // design.md: payload at rest in the world at t = 0, i.e. ẋ_p(0) = ẋ_h(0). false: cylinder at
-  // rest.
+  // docs/benchmark.md §4: payload at rest in the world at t = 0, i.e. ẋ_p(0) = ẋ_h(0). false:
+  // cylinder at rest.
   bool payload_at_rest = true;
   // Called at each controller sample with (t, measurements, command, diagnostics).
   std::function<void(double, const Measurements&, double, std::span<const double>)> observe;

@@ -49,3 +49,7 @@ endif()
 add_test(NAME docs_citations
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/citations_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(docs_citations PROPERTIES TIMEOUT 60)
+# README's Layout table names every folder of the tree once, and nothing that does not exist.
+add_test(NAME readme_layout
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_layout_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(readme_layout PROPERTIES TIMEOUT 60)

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "cosim/point_force.h"
-#include "plugin/registry.h"
+#include "io/errors.h"
 
 namespace ahcsim {
 

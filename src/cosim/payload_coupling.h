@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 
+#include "cosim/coupling_report.h"
 #include "cosim/hoist_line.h"
 #include "hydro/payload_hydro.h"
 #include "sea/wave_field.h"
@@ -32,14 +33,6 @@ struct PayloadCouplingConfig {
   std::string rod_site = "rod_end";
   std::string lift_site = "lift_point";
   std::string payload_body = "payload";
-};
-
-// What one step's coupling did, for records and events.
-struct CouplingReport {
-  double tension_top_N = 0, tension_bottom_N = 0, max_tension_N = 0;
-  double unstretched_length_m = 0;
-  double submerged_fraction = 0;
-  bool slack = false, snap = false;
 };
 
 class PayloadCoupling {

@@ -16,6 +16,8 @@
 
 #include "control/controller.h"
 #include "cosim/payload_coupling.h"
+#include "cosim/step_record.h"
+#include "io/errors.h"
 #include "plugin/registry.h"
 #include "sea/heave_signal.h"
 #include "sea/heave_stepper.h"
@@ -61,34 +63,6 @@ struct SimulationConfig {
   SensorLayerConfig sensors;
   std::shared_ptr<const Controller> controller;
   double controller_rate_hz = 1000.0;
-};
-
-// A run that cannot continue: non-finite state, a MuJoCo bad-state warning, unphysical pressure.
-class DivergenceError : public std::runtime_error {
- public:
-  DivergenceError(double time_s, const std::string& cause)
-      : std::runtime_error("diverged at t = " + FormatNumber(time_s) + " s: " + cause),
-        time_s_(time_s) {}
-  double time_s() const { return time_s_; }
-
- private:
-  double time_s_;
-};
-
-// What one step exposes for output and metrics (ground truth and what the controller saw).
-struct StepRecord {
-  double time_s = 0;
-  HeaveSample heave;             // true crane-tip heave (the vessel heave in the 1-DOF model)
-  CouplingReport line;           // full crane: line tension, slack/snap, submergence
-  double payload_z_m = 0;        // true world z of the payload body
-  double tracking_target_m = 0;  // x_d = x_p(0) + x_h − x_h(0), from ground truth (metrics)
-  Measurements measured;
-  double command = 0;                  // spool command held this step
-  std::vector<double> plugin_signals;  // PluginSpec::signals of the cylinder instance
-  std::vector<double> controller_diagnostics;
-  // MuJoCo's warning counters (d->warning[i].number) after the step: a rise is an event.
-  std::array<int, mjNWARNING> mujoco_warnings{};
-  std::vector<ControllerEvent> controller_events;  // raised by this step's controller sample
 };
 
 class Simulation {

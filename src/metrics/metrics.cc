@@ -6,7 +6,11 @@
 #include <string_view>
 #include <utility>
 
+#include "cosim/simulation.h"
+
 namespace ahcsim {
+
+static_assert(kMujocoWarningCount == mjNWARNING, "StepRecord::mujoco_warnings holds every counter");
 
 MetricsAccumulator::MetricsAccumulator(const Simulation& sim, double settle_s, double spool_limit,
                                        double burst_pressure_Pa)

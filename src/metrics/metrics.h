@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "cosim/simulation.h"
+#include "cosim/step_record.h"
 
 namespace ahcsim {
+
+class Simulation;
 
 struct Event {
   double time_s;
@@ -67,8 +69,8 @@ class MetricsAccumulator {
       sig_v_p_;
   bool in_end_stop_ = false, in_relief_ = false, in_cavitation_ = false, in_slack_ = false,
        in_snap_ = false, in_vacuum_ = false, in_burst_ = false;
-  std::array<int, mjNWARNING> mujoco_warnings_{};  // counters seen so far
-  std::array<bool, mjNWARNING> in_mujoco_warning_{};
+  std::array<int, kMujocoWarningCount> mujoco_warnings_{};  // counters seen so far
+  std::array<bool, kMujocoWarningCount> in_mujoco_warning_{};
   std::vector<Event> events_;
   std::vector<std::pair<std::string, std::int64_t>> counts_;
   // Window statistics.

@@ -20,32 +20,10 @@
 #include <string>
 #include <vector>
 
+#include "io/errors.h"
 #include "io/number_format.h"
 
 namespace ahcsim {
-
-// Thrown for any configuration or model error; the message names the file/instance and key.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// A refused attribute of one plugin instance; what() is "<instance>:<key>: <problem>". The parts
-// let the caller say where the value came from (the model's <custom> or a scenario override).
-class PluginConfigError : public ConfigError {
- public:
-  PluginConfigError(std::string instance, std::string key, std::string problem)
-      : ConfigError(instance + ":" + key + ": " + problem),
-        instance_(std::move(instance)),
-        key_(std::move(key)),
-        problem_(std::move(problem)) {}
-  const std::string& instance() const { return instance_; }
-  const std::string& key() const { return key_; }
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::string instance_, key_, problem_;
-};
 
 // One numeric attribute: value must lie in the interval (min, max) with open/closed ends.
 struct NumericAttribute {

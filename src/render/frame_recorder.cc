@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cosim/simulation.h"
+
 namespace ahcsim {
 
 namespace {

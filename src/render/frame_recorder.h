@@ -12,16 +12,20 @@
 // it); the run's outputs are byte-identical with and without it.
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "cosim/simulation.h"
+#include "cosim/step_record.h"
 #include "render/scene.h"
 
 namespace ahcsim {
+
+class Simulation;
 
 struct FrameTimes {
   std::int64_t count = 0;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cosim/simulation.h"
 #include "render/canvas.h"
 #include "render/png_writer.h"
 

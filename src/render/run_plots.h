@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "cosim/simulation.h"
+#include "cosim/step_record.h"
 #include "render/chart.h"
 
 namespace ahcsim {
+
+class Simulation;
 
 struct PlotSize {
   int width_px = 800;

@@ -5,13 +5,9 @@
 #include <memory>
 #include <vector>
 
-namespace ahcsim {
+#include "sea/heave_sample.h"
 
-struct HeaveSample {
-  double x_m = 0.0;
-  double v_m_per_s = 0.0;
-  double a_m_per_s2 = 0.0;
-};
+namespace ahcsim {
 
 class HeaveSignal {
  public:

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "plugin/registry.h"
+#include "io/errors.h"
 
 namespace ahcsim {
 

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "plugin/registry.h"
+#include "io/errors.h"
 
 namespace ahcsim {
 namespace {

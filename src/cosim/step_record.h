@@ -1,0 +1,35 @@
+// What one co-simulation step exposes for output, metrics and rendering, without the
+// co-simulation itself: plain structs only, no MuJoCo, registry, sea, vessel or sensor-layer
+// headers.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "control/controller.h"
+#include "cosim/coupling_report.h"
+#include "sea/heave_sample.h"
+#include "sensors/measurements.h"
+
+namespace ahcsim {
+
+// MuJoCo's mjNWARNING (checked where both are visible: metrics.cc).
+inline constexpr int kMujocoWarningCount = 8;
+
+// What one step exposes for output and metrics (ground truth and what the controller saw).
+struct StepRecord {
+  double time_s = 0;
+  HeaveSample heave;             // true crane-tip heave (the vessel heave in the 1-DOF model)
+  CouplingReport line;           // full crane: line tension, slack/snap, submergence
+  double payload_z_m = 0;        // true world z of the payload body
+  double tracking_target_m = 0;  // x_d = x_p(0) + x_h − x_h(0), from ground truth (metrics)
+  Measurements measured;
+  double command = 0;                  // spool command held this step
+  std::vector<double> plugin_signals;  // PluginSpec::signals of the cylinder instance
+  std::vector<double> controller_diagnostics;
+  // MuJoCo's warning counters (d->warning[i].number) after the step: a rise is an event.
+  std::array<int, kMujocoWarningCount> mujoco_warnings{};
+  std::vector<ControllerEvent> controller_events;  // raised by this step's controller sample
+};
+
+}  // namespace ahcsim

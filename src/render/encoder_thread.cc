@@ -41,7 +41,6 @@ void EncoderThread::Push(const RgbImage& frame) {
   slot.height_px = frame.height_px;
   slot.rgb.assign(frame.rgb.begin(), frame.rgb.end());
   queue_.push_back(std::move(slot));
-  ++pushed_;
   lock.unlock();
   changed_.notify_all();
 }

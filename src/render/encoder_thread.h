@@ -24,7 +24,6 @@ class EncoderThread {
 
   void Push(const RgbImage& frame);  // throws RenderError
   void Commit();                     // encodes what is queued, finishes the file; throws
-  long frames_pushed() const { return pushed_; }
 
  private:
   void Run();
@@ -39,7 +38,6 @@ class EncoderThread {
   std::size_t capacity_;
   bool stopping_ = false;
   std::exception_ptr error_;
-  long pushed_ = 0;
   std::thread worker_;
 };
 

@@ -27,9 +27,4 @@ void GlContext::MakeCurrent() {
     throw RenderError("OSMesa: cannot make the OpenGL context current");
 }
 
-const char* GlContext::RendererName() {
-  const GLubyte* name = glGetString(GL_RENDERER);
-  return name ? reinterpret_cast<const char*>(name) : "unknown";
-}
-
 }  // namespace ahcsim

@@ -17,8 +17,6 @@ class GlContext {
 
   // Binds the context to the calling thread (again). Throws RenderError.
   void MakeCurrent();
-  // "llvmpipe (LLVM 15.0.6, 256 bits)", from GL_RENDERER.
-  static const char* RendererName();
 
  private:
   void* context_ = nullptr;  // OSMesaContext

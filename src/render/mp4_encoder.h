@@ -31,7 +31,6 @@ class Mp4Encoder {
   void AddFrame(const RgbImage& frame);
   // Flushes the encoder, writes the MP4 index and renames the file into place.
   void Commit();
-  long frames_written() const { return frames_; }
   const std::string& path() const { return path_; }
 
  private:

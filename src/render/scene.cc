@@ -43,10 +43,6 @@ std::optional<CameraLayout> ParseCameraLayout(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<std::string> CameraLayoutNames() {
-  return {"wide", "deck", "payload", "split"};
-}
-
 SceneRenderer::SceneRenderer(const mjModel* model, SceneConfig config)
     : config_(std::move(config)) {
   model_ = mj_copyModel(nullptr, model);

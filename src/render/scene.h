@@ -32,7 +32,6 @@ enum class CameraLayout { kWide, kDeck, kPayload, kSplit };
 
 // "wide", "deck", "payload", "split".
 std::optional<CameraLayout> ParseCameraLayout(const std::string& name);
-std::vector<std::string> CameraLayoutNames();
 
 struct SceneConfig {
   CanvasConfig canvas;

@@ -75,18 +75,6 @@ SignalFaultMode ParseSignalFaultMode(const std::string& text) {
   throw std::invalid_argument("mode = \"" + text + "\": must be \"freeze\", \"nan\" or \"zero\"");
 }
 
-const char* SignalFaultModeName(SignalFaultMode mode) {
-  switch (mode) {
-    case SignalFaultMode::kFreeze:
-      return "freeze";
-    case SignalFaultMode::kNan:
-      return "nan";
-    case SignalFaultMode::kZero:
-      return "zero";
-  }
-  return "?";
-}
-
 SensorFaults::SensorFaults(const SensorFaultConfig& config) : config_(config) {
   CheckStart(config.mru_dropout, "faults.mru_dropout");
   if (config.mru_dropout.enabled && config.mru_dropout.mode == SignalFaultMode::kZero)

@@ -44,7 +44,6 @@ struct SensorFaultConfig {
 
 // Parses "freeze" | "nan" | "zero"; throws std::invalid_argument otherwise.
 SignalFaultMode ParseSignalFaultMode(const std::string& text);
-const char* SignalFaultModeName(SignalFaultMode mode);
 
 class SensorFaults {
  public:

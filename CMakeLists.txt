@@ -29,39 +29,51 @@ find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 
 set(AHCSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
-# Core library: registry, scenario, sea, vessel, sensors, cosim, metrics, io.
-file(GLOB_RECURSE AHCSIM_CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/src/*.cc)
-list(FILTER AHCSIM_CORE_SOURCES EXCLUDE REGEX "/src/(app|render)/")
-add_library(ahcsim_core STATIC ${AHCSIM_CORE_SOURCES})
-target_include_directories(ahcsim_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
-target_link_libraries(ahcsim_core PUBLIC mujoco::mujoco PkgConfig::TOMLPP Threads::Threads)
-target_compile_options(ahcsim_core PRIVATE ${AHCSIM_WARNINGS})
-target_compile_definitions(ahcsim_core PUBLIC AHCSIM_VERSION="${PROJECT_VERSION}"
+# One static library per layer (docs/architecture.md §2), each linking only the layers below it.
+# A layer's sources are every .cc under its folders. AHCSIM_LAYERS records name, folders and
+# links for the include check (tests/docs/layers_test.sh).
+set(AHCSIM_LAYER_TARGETS)
+set(AHCSIM_LAYERS)
+function(ahcsim_layer name)
+  cmake_parse_arguments(LAYER "" "" "DIRS;LINKS" ${ARGN})
+  set(sources)
+  foreach(dir ${LAYER_DIRS})
+    file(GLOB_RECURSE dir_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cc)
+    list(APPEND sources ${dir_sources})
+  endforeach()
+  list(FILTER sources EXCLUDE REGEX "/src/app/main\\.cc$")
+  add_library(${name} STATIC ${sources})
+  target_link_libraries(${name} PUBLIC ${LAYER_LINKS})
+  target_compile_options(${name} PRIVATE ${AHCSIM_WARNINGS})
+  set(layer_links ${LAYER_LINKS})
+  list(FILTER layer_links INCLUDE REGEX "^ahcsim_")
+  string(REPLACE ";" "," dirs "${LAYER_DIRS}")
+  string(REPLACE ";" "," links "${layer_links}")
+  set(AHCSIM_LAYER_TARGETS ${AHCSIM_LAYER_TARGETS} ${name} PARENT_SCOPE)
+  set(AHCSIM_LAYERS ${AHCSIM_LAYERS} "${name}=${dirs}=${links}" PARENT_SCOPE)
+endfunction()
+
+# 0 base: files, CSV, numbers, suggestions, error types.
+ahcsim_layer(ahcsim_base DIRS src/io LINKS Threads::Threads)
+target_include_directories(ahcsim_base PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
+target_compile_definitions(ahcsim_base PUBLIC AHCSIM_VERSION="${PROJECT_VERSION}"
                            AHCSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-
-# Hydraulic-actuator plugin: plant physics and controllers.
-file(GLOB_RECURSE AHCSIM_HYDRAULIC_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/plugins/hydraulic/*.cc)
-add_library(ahcsim_hydraulic STATIC ${AHCSIM_HYDRAULIC_SOURCES})
-target_link_libraries(ahcsim_hydraulic PUBLIC ahcsim_core)
-target_compile_options(ahcsim_hydraulic PRIVATE ${AHCSIM_WARNINGS})
-
-# Offscreen renderer: scene, stills, MP4 video and plots (depends on the core, never the reverse).
-file(GLOB AHCSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/*.cc)
-add_library(ahcsim_render STATIC ${AHCSIM_RENDER_SOURCES})
-# FFmpeg and lodepng are public so tests can decode what the renderer writes.
+# 1 model: one concept each, no co-simulation.
+ahcsim_layer(ahcsim_model
+             DIRS src/plugin src/scenario src/sea src/vessel src/hydro src/sensors src/control
+             LINKS ahcsim_base mujoco::mujoco PkgConfig::TOMLPP)
+# 2 the hydraulic-actuator plugin (plant physics and controllers), the co-simulation loop with
+# its metrics, and the studies (sweeps, regression suites) as data.
+ahcsim_layer(ahcsim_hydraulic DIRS plugins/hydraulic LINKS ahcsim_model)
+ahcsim_layer(ahcsim_cosim DIRS src/cosim src/metrics LINKS ahcsim_model)
+ahcsim_layer(ahcsim_studies DIRS src/sweep src/regress LINKS ahcsim_model)
+# 3 the offscreen renderer: scene, stills, MP4 video and plots. FFmpeg and lodepng are public so
+# tests can decode what the renderer writes.
+ahcsim_layer(ahcsim_render DIRS src/render LINKS ahcsim_cosim PkgConfig::FFMPEG ${LODEPNG_LIBRARY})
 target_include_directories(ahcsim_render PUBLIC ${LODEPNG_INCLUDE_DIR})
-target_link_libraries(ahcsim_render PUBLIC ahcsim_core PkgConfig::FFMPEG ${LODEPNG_LIBRARY}
-                      PRIVATE PkgConfig::OSMESA)
-target_compile_options(ahcsim_render PRIVATE ${AHCSIM_WARNINGS})
-
-# Application library (everything the CLI does, so tests can call it in-process).
-file(GLOB AHCSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
-list(FILTER AHCSIM_APP_SOURCES EXCLUDE REGEX "/main\\.cc$")
-add_library(ahcsim_app STATIC ${AHCSIM_APP_SOURCES})
-target_link_libraries(ahcsim_app PUBLIC ahcsim_hydraulic ahcsim_render)
-target_compile_options(ahcsim_app PRIVATE ${AHCSIM_WARNINGS})
+target_link_libraries(ahcsim_render PRIVATE PkgConfig::OSMESA)
+# 4 the application: everything the CLI does, so tests can call it in-process.
+ahcsim_layer(ahcsim_app DIRS src/app LINKS ahcsim_hydraulic ahcsim_render ahcsim_studies)
 
 add_executable(ahcsim src/app/main.cc)
 target_link_libraries(ahcsim PRIVATE ahcsim_app)
@@ -94,7 +106,7 @@ if(AHCSIM_BUILD_FUZZ)
     message(FATAL_ERROR "AHCSIM_BUILD_FUZZ needs clang (libFuzzer); configure with "
                         "-DCMAKE_CXX_COMPILER=clang++")
   endif()
-  foreach(lib ahcsim_core ahcsim_hydraulic ahcsim_render ahcsim_app)
+  foreach(lib ${AHCSIM_LAYER_TARGETS})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endforeach()
   foreach(target scenario_fuzz plugin_config_fuzz)

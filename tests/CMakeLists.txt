@@ -53,3 +53,8 @@ set_tests_properties(docs_citations PROPERTIES TIMEOUT 60)
 add_test(NAME readme_layout
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_layout_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(readme_layout PROPERTIES TIMEOUT 60)
+# Headers follow the CMake layers: no file includes from a layer its library does not link.
+add_test(NAME layers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/layers_test.sh ${CMAKE_SOURCE_DIR}
+                 ${AHCSIM_LAYERS})
+set_tests_properties(layers PROPERTIES TIMEOUT 60)

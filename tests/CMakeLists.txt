@@ -101,3 +101,17 @@ ahcsim_converge_case(crane_jonswap scenarios/crane_jonswap.toml "converge;conver
                      --set run.duration_s=120)
 ahcsim_converge_case(faults_crane_valve_stuck scenarios/faults/crane_valve_stuck.toml
                      "converge;converge_crane" FALSE)
+
+# Citations stay inside the repository, and every docs/ page a file names exists.
+add_test(NAME docs_citations
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/citations_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs_citations PROPERTIES TIMEOUT 60)
+# README's Layout table names every folder of the tree once, and nothing that does not exist.
+add_test(NAME readme_layout
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_layout_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(readme_layout PROPERTIES TIMEOUT 60)
+# Headers follow the CMake layers: no file includes from a layer its library does not link.
+add_test(NAME layers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/layers_test.sh ${CMAKE_SOURCE_DIR}
+                 ${AHCSIM_LAYERS})
+set_tests_properties(layers PROPERTIES TIMEOUT 60)

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cosim/point_force.h"
-#include "plugin/registry.h"
+#include "io/errors.h"
 
 namespace ahcsim {
 

@@ -15,6 +15,7 @@
 #include "sea/spectrum.h"
 #include "sea/wave_field.h"
 #include "vessel/rao.h"
+#include "vessel/rao_formats.h"
 #include "vessel/vessel_motion.h"
 
 namespace ahcsim {
@@ -198,6 +199,19 @@ SensorLayerConfig BuildSensors(const Scenario& s) {
   return c;
 }
 
+namespace {
+// vessel.rao_format and the format keys => the RAO readers' options (docs/vessel.md).
+RaoImportOptions RaoImportOptionsOf(const Scenario& s, double depth_m) {
+  RaoImportOptions o;
+  o.format = s.Text("vessel.rao_format");
+  o.wamit_ulen_m = s.Number("vessel.wamit_ulen_m");
+  o.wamit_iperout = static_cast<int>(s.Integer("vessel.wamit_iperout"));
+  o.mirror_about_centreline = s.Flag("vessel.rao_mirror");
+  o.water_depth_m = depth_m;
+  return o;
+}
+}  // namespace
+
 std::shared_ptr<const SimulationConfig::Crane> BuildCrane(
     const Scenario& s, const std::filesystem::path& scenario_dir) {
   auto crane = std::make_shared<SimulationConfig::Crane>();
@@ -208,7 +222,7 @@ std::shared_ptr<const SimulationConfig::Crane> BuildCrane(
       (scenario_dir / s.Text("vessel.rao_file")).lexically_normal().string();
   RaoTable rao = [&] {
     try {
-      return RaoTable::Load(rao_path);
+      return LoadRaoTable(rao_path, RaoImportOptionsOf(s, depth));
     } catch (const std::exception& e) {
       throw ScenarioError(s.source_file() + ": vessel.rao_file: " + e.what());
     }

@@ -105,8 +105,16 @@ void AddCrane(ScenarioSchema& s) {
   rao.key = "vessel.rao_file";
   rao.type = KeyType::kText;
   rao.default_text = "../models/rao/generic_100m_cv.csv";
-  rao.description = "RAO table (CSV), relative to the scenario file";
+  rao.description = "RAO table, relative to the scenario file: .csv, WAMIT .4 or OrcaFlex .yml";
   s.Add(rao);
+  // RAO file formats (docs/vessel.md, "RAO file formats").
+  s.Add(Choice("vessel.rao_format", "auto", {"auto", "csv", "wamit4", "orcaflex_yaml"},
+               "auto: by extension (.csv, .4, .yml/.yaml)"));
+  s.Add(Positive("vessel.wamit_ulen_m", "m", 1, 1e4, "WAMIT ULEN: the .4 rotations are xi*ULEN/A"));
+  s.Add(Integer("vessel.wamit_iperout", 1, 1, 4,
+                "WAMIT IPEROUT of the .4 file: 1 period (s), 2 frequency (rad/s); 3, 4 refused"));
+  s.Add(Flag("vessel.rao_mirror", false,
+             "mirror a 0-180 deg table to 360 deg (hull symmetric about its centreline)"));
   s.Add(Choice("crane.joints", "servo", {"servo", "locked"},
                "slew and luff: held by stiff servos, or locked at their working angle"));
   s.Add(Positive("crane.servo_stiffness_N_m_per_rad", "N*m/rad", 1e11, 1e14,

@@ -4,14 +4,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <optional>
-#include <sstream>
-#include <system_error>
 
 #include "plugin/registry.h"
+#include "vessel/rao_format_util.h"
 
 namespace ahcsim {
 namespace {
@@ -51,51 +48,15 @@ std::string ExpectedHeader() {
   return s;
 }
 
-// '<text>', built by appending (GCC 12 warns falsely, -Wrestrict, on "'" + std::string).
-std::string Quoted(std::string_view text) {
-  std::string s(1, '\'');
-  s.append(text);
-  s.push_back('\'');
-  return s;
-}
-
-std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
-
-class RowError {
- public:
-  RowError(const std::string& source, int line) : prefix_(source + ":" + std::to_string(line)) {}
-  [[noreturn]] void Throw(std::string_view column, const std::string& problem) const {
-    throw ConfigError(prefix_ + ": " + std::string(column) + ": " + problem);
-  }
-  [[noreturn]] void Throw(const std::string& problem) const {
-    throw ConfigError(prefix_ + ": " + problem);
-  }
-
- private:
-  std::string prefix_;
-};
-
-double ParseNumber(std::string_view text, std::string_view column, const RowError& error) {
+double ParseNumber(std::string_view text, std::string_view column, const RaoFieldError& error) {
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
-    error.Throw(column, Quoted(text) + " is not a number");
+    error.Throw(column, RaoQuoted(text) + " is not a number");
   }
   if (!std::isfinite(value)) error.Throw(column, std::string(text) + " must be finite");
   return value;
 }
-
-struct Row {
-  double omega_rad_per_s;
-  double heading_deg;
-  int dof;
-  std::complex<double> value;
-  int line;
-};
 
 std::size_t IndexOf(const std::vector<double>& sorted, double v) {
   return static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), v) -
@@ -109,31 +70,18 @@ std::string_view DofName(Dof dof) {
 }
 
 RaoTable RaoTable::Load(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ConfigError(path + ": is a folder, expected an RAO table (CSV file)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open RAO table");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), path);
+  return Parse(ReadRaoFile(path), path);
 }
 
 // CSV text => validated full grid of complex RAOs H = amplitude · e^{i·phase}.
 RaoTable RaoTable::Parse(std::string_view csv_text, const std::string& source_name) {
   std::optional<std::array<std::size_t, kColumns.size()>> column_of;  // field index per column
   std::size_t n_fields = 0;
-  std::vector<Row> rows;
-  int line_number = 0;
-  std::size_t start = 0;
-  while (start < csv_text.size()) {
-    const std::size_t newline = csv_text.find('\n', start);
-    const std::string_view raw = csv_text.substr(start, newline - start);
-    start = newline == std::string_view::npos ? csv_text.size() : newline + 1;
-    ++line_number;
+  std::vector<RaoNode> rows;
+  ForEachLine(csv_text, [&](int line_number, std::string_view raw) {
     const std::string_view line = Trim(raw);
-    if (line.empty() || line.front() == '#') continue;
-    const RowError error(source_name, line_number);
+    if (line.empty() || line.front() == '#') return;
+    const RaoFieldError error(source_name, line_number);
     const std::vector<std::string_view> fields = SplitFields(line);
 
     if (!column_of) {
@@ -142,24 +90,24 @@ RaoTable RaoTable::Parse(std::string_view csv_text, const std::string& source_na
       for (std::size_t f = 0; f < fields.size(); ++f) {
         const auto it = std::find(kColumns.begin(), kColumns.end(), fields[f]);
         if (it == kColumns.end()) {
-          error.Throw("header", "unknown column " + Quoted(fields[f]) + " (expected " +
+          error.Throw("header", "unknown column " + RaoQuoted(fields[f]) + " (expected " +
                                     ExpectedHeader() + ")");
         }
         const auto c = static_cast<std::size_t>(it - kColumns.begin());
         if (index[c] != fields.size()) {
-          error.Throw("header", "duplicate column " + Quoted(fields[f]));
+          error.Throw("header", "duplicate column " + RaoQuoted(fields[f]));
         }
         index[c] = f;
       }
       for (std::size_t c = 0; c < kColumns.size(); ++c) {
         if (index[c] == fields.size()) {
-          error.Throw("header", "missing column " + Quoted(kColumns[c]) + " (expected " +
+          error.Throw("header", "missing column " + RaoQuoted(kColumns[c]) + " (expected " +
                                     ExpectedHeader() + ")");
         }
       }
       column_of = index;
       n_fields = fields.size();
-      continue;
+      return;
     }
 
     if (fields.size() != n_fields) {
@@ -167,7 +115,7 @@ RaoTable RaoTable::Parse(std::string_view csv_text, const std::string& source_na
                   std::to_string(fields.size()));
     }
     const auto field = [&](Column c) { return fields[(*column_of)[c]]; };
-    Row row{};
+    RaoNode row{};
     row.line = line_number;
     row.omega_rad_per_s = ParseNumber(field(kOmega), kColumns[kOmega], error);
     if (!(row.omega_rad_per_s > 0.0)) {
@@ -179,10 +127,10 @@ RaoTable RaoTable::Parse(std::string_view csv_text, const std::string& source_na
     }
     const auto dof_it = std::find(kDofNames.begin(), kDofNames.end(), field(kDofColumn));
     if (dof_it == kDofNames.end()) {
-      error.Throw(kColumns[kDofColumn], Quoted(field(kDofColumn)) +
+      error.Throw(kColumns[kDofColumn], RaoQuoted(field(kDofColumn)) +
                                             " must be one of surge, sway, heave, roll, pitch, yaw");
     }
-    row.dof = static_cast<int>(dof_it - kDofNames.begin());
+    row.dof = static_cast<Dof>(dof_it - kDofNames.begin());
     const double amplitude = ParseNumber(field(kAmplitude), kColumns[kAmplitude], error);
     if (!(amplitude >= 0.0)) {
       error.Throw(kColumns[kAmplitude], std::string(field(kAmplitude)) + " must be >= 0");
@@ -190,15 +138,29 @@ RaoTable RaoTable::Parse(std::string_view csv_text, const std::string& source_na
     const double phase_deg = ParseNumber(field(kPhase), kColumns[kPhase], error);
     row.value = std::polar(amplitude, phase_deg / kDegPerRad);
     rows.push_back(row);
-  }
+  });
   if (!column_of) {
     throw ConfigError(source_name + ": no header, expected " + ExpectedHeader());
   }
   if (rows.empty()) throw ConfigError(source_name + ": no data rows");
+  return FromNodes(rows, source_name);
+}
 
+RaoTable RaoTable::FromNodes(std::span<const RaoNode> nodes, const std::string& source_name) {
+  if (nodes.empty()) throw ConfigError(source_name + ": no RAO data");
   RaoTable table;
   table.source_ = source_name;
-  for (const Row& r : rows) {
+  for (const RaoNode& r : nodes) {
+    const RaoFieldError error(source_name, r.line);
+    if (!(r.omega_rad_per_s > 0.0) || !std::isfinite(r.omega_rad_per_s)) {
+      error.Throw(kColumns[kOmega], RaoNum(r.omega_rad_per_s) + " must be finite and > 0");
+    }
+    if (!(r.heading_deg >= 0.0 && r.heading_deg < 360.0)) {
+      error.Throw(kColumns[kHeading], RaoNum(r.heading_deg) + " must lie in [0, 360)");
+    }
+    if (!std::isfinite(r.value.real()) || !std::isfinite(r.value.imag())) {
+      error.Throw(std::string(kDofNames[static_cast<int>(r.dof)]) + ": RAO must be finite");
+    }
     table.omegas_rad_per_s_.push_back(r.omega_rad_per_s);
     table.headings_deg_.push_back(r.heading_deg);
   }
@@ -210,30 +172,33 @@ RaoTable RaoTable::Parse(std::string_view csv_text, const std::string& source_na
   const std::size_t n_heading = table.headings_deg_.size();
   const std::size_t n_nodes = n_omega * n_heading;
   std::array<std::vector<int>, kNumDof> line_of;  // 0: no row yet
+  std::array<std::vector<bool>, kNumDof> seen;
   for (int d = 0; d < kNumDof; ++d) {
     line_of[d].assign(n_nodes, 0);
+    seen[d].assign(n_nodes, false);
     table.values_[d].assign(n_nodes, {0.0, 0.0});
   }
-  for (const Row& r : rows) {
+  for (const RaoNode& r : nodes) {
+    const int dof = static_cast<int>(r.dof);
     const std::size_t node = IndexOf(table.omegas_rad_per_s_, r.omega_rad_per_s) * n_heading +
                              IndexOf(table.headings_deg_, r.heading_deg);
-    int& first_line = line_of[r.dof][node];
-    if (first_line != 0) {
-      RowError(source_name, r.line)
-          .Throw("duplicate row for omega_rad_per_s " + Num(r.omega_rad_per_s) + ", heading_deg " +
-                 Num(r.heading_deg) + ", dof " + std::string(kDofNames[r.dof]) +
-                 " (first on line " + std::to_string(first_line) + ")");
+    if (seen[dof][node]) {
+      RaoFieldError(source_name, r.line)
+          .Throw("duplicate row for omega_rad_per_s " + RaoNum(r.omega_rad_per_s) +
+                 ", heading_deg " + RaoNum(r.heading_deg) + ", dof " + std::string(kDofNames[dof]) +
+                 " (first on line " + std::to_string(line_of[dof][node]) + ")");
     }
-    first_line = r.line;
-    table.values_[r.dof][node] = r.value;
+    seen[dof][node] = true;
+    line_of[dof][node] = r.line;
+    table.values_[dof][node] = r.value;
   }
   for (std::size_t i = 0; i < n_omega; ++i) {
     for (std::size_t j = 0; j < n_heading; ++j) {
       for (int d = 0; d < kNumDof; ++d) {
-        if (line_of[d][i * n_heading + j] == 0) {
+        if (!seen[d][i * n_heading + j]) {
           throw ConfigError(source_name + ": incomplete grid: no row for omega_rad_per_s " +
-                            Num(table.omegas_rad_per_s_[i]) + ", heading_deg " +
-                            Num(table.headings_deg_[j]) + ", dof " + std::string(kDofNames[d]) +
+                            RaoNum(table.omegas_rad_per_s_[i]) + ", heading_deg " +
+                            RaoNum(table.headings_deg_[j]) + ", dof " + std::string(kDofNames[d]) +
                             " (every dof needs all " + std::to_string(n_omega) + " x " +
                             std::to_string(n_heading) + " omega x heading nodes)");
         }
@@ -241,6 +206,37 @@ RaoTable RaoTable::Parse(std::string_view csv_text, const std::string& source_na
     }
   }
   return table;
+}
+
+std::vector<RaoNode> RaoTable::Nodes() const {
+  std::vector<RaoNode> nodes;
+  nodes.reserve(omegas_rad_per_s_.size() * headings_deg_.size() * kNumDof);
+  for (std::size_t i = 0; i < omegas_rad_per_s_.size(); ++i) {
+    for (std::size_t j = 0; j < headings_deg_.size(); ++j) {
+      for (int d = 0; d < kNumDof; ++d) {
+        nodes.push_back({omegas_rad_per_s_[i], headings_deg_[j], static_cast<Dof>(d),
+                         Node(static_cast<Dof>(d), i, j), 0});
+      }
+    }
+  }
+  return nodes;
+}
+
+RaoTable RaoTable::MirroredAboutCentreline() const {
+  std::vector<RaoNode> nodes = Nodes();
+  const std::size_t n = nodes.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const RaoNode r = nodes[k];
+    if (r.heading_deg > 180.0) {
+      throw ConfigError(source_ + ": mirroring about the centreline needs headings within " +
+                        "[0, 180] deg, got heading_deg " + RaoNum(r.heading_deg));
+    }
+    if (r.heading_deg == 0.0 || r.heading_deg == 180.0) continue;  // on the plane of symmetry
+    const bool odd = r.dof == Dof::kSway || r.dof == Dof::kRoll || r.dof == Dof::kYaw;
+    nodes.push_back(
+        {r.omega_rad_per_s, 360.0 - r.heading_deg, r.dof, odd ? -r.value : r.value, r.line});
+  }
+  return FromNodes(nodes, source_);
 }
 
 std::complex<double> RaoTable::Node(Dof dof, std::size_t i_omega, std::size_t i_heading) const {

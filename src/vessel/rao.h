@@ -25,6 +25,15 @@ inline constexpr int kNumDof = 6;
 // Dof => its CSV name: surge, sway, heave, roll, pitch, yaw.
 std::string_view DofName(Dof dof);
 
+// One node of an RAO table as a loader reads it, already in this file's conventions.
+struct RaoNode {
+  double omega_rad_per_s;
+  double heading_deg;  // [0, 360)
+  Dof dof;
+  std::complex<double> value;  // m/m or rad/m, phase lead on the crest at the reference point
+  int line;                    // line of the source file it came from; 0: none
+};
+
 class RaoTable {
  public:
   // CSV with the header omega_rad_per_s,heading_deg,dof,amplitude,phase_deg (any column order),
@@ -36,6 +45,19 @@ class RaoTable {
   static RaoTable Load(const std::string& path);
   // The same from text in memory; source_name stands in for the file name in messages.
   static RaoTable Parse(std::string_view csv_text, const std::string& source_name);
+  // The table of a full grid of nodes (every dof at every ω × heading, each once), as the CSV
+  // loader builds it: the format readers (vessel/rao_formats.h) share it. Throws ConfigError
+  // naming source_name and the node's line for ω <= 0, a heading outside [0, 360), a non-finite
+  // value, a duplicate or a missing node.
+  static RaoTable FromNodes(std::span<const RaoNode> nodes, const std::string& source_name);
+
+  // The whole circle from a half (headings within [0, 180]) for a hull symmetric about its x–z
+  // plane: the response at 360° − β is that at β with sway, roll and yaw negated (y → −y flips
+  // the sway translation and the roll and yaw rotations). Throws ConfigError for a heading
+  // above 180°.
+  RaoTable MirroredAboutCentreline() const;
+  // All nodes, in grid order (ω, then heading, then dof).
+  std::vector<RaoNode> Nodes() const;
 
   // (dof, ω, relative heading) => H_j, bilinear in (ω, heading) on the real and imaginary parts.
   // ω outside the table is clamped to its first/last frequency; the heading is taken modulo

@@ -131,6 +131,9 @@ RaoFormat RaoFormatOf(const std::string& path, const std::string& format) {
 }
 
 RaoTable LoadRaoTable(const std::string& path, const RaoImportOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))  // before the extension: a folder has none
+    throw ConfigError(path + ": is a folder, expected an RAO table (CSV file)");
   const RaoFormat format = RaoFormatOf(path, options.format);
   RaoTable table = [&] {
     switch (format) {

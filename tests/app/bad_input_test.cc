@@ -32,6 +32,8 @@ struct BadInput {
   std::string model_from, model_to;
   std::string args;      // extra arguments, e.g. --set key=value
   std::string expected;  // must appear in the message: the key or the file
+  // Non-empty: <work>/<aux_name> holds aux_text (e.g. an RAO file the scenario names).
+  std::string aux_name = "", aux_text = "";
 };
 
 void PrintTo(const BadInput& b, std::ostream* os) {
@@ -70,6 +72,7 @@ TEST_P(BadInputRefused, WithStatus2OneLineNamingTheKeyOrFileAndNothingLeftBehind
     std::ofstream(work / (c.name + ".xml")) << xml;
     toml = MiniScenario(toml, c.name + ".xml");
   }
+  if (!c.aux_name.empty()) std::ofstream(work / c.aux_name, std::ios::binary) << c.aux_text;
   if (scenario.empty()) {
     scenario = (work / (c.name + ".toml")).string();
     std::ofstream(scenario) << toml;
@@ -100,6 +103,23 @@ TEST_P(BadInputRefused, WithStatus2OneLineNamingTheKeyOrFileAndNothingLeftBehind
 
 const std::string kCustomEnd = "</custom>";
 
+// A scenario whose vessel moves by the RAO file `file` (in the working folder).
+std::string RaoScenario(const std::string& file) {
+  return MiniScenario("[vessel]\nmotion = \"rao\"\nrao_file = \"" + file + "\"\n");
+}
+// A complete WAMIT .4 grid at one period (10 s) and the given headings, heave 1, rest 0.
+std::string Wamit4(std::initializer_list<int> headings_deg) {
+  std::string s;
+  for (int beta : headings_deg)
+    for (int mode = 1; mode <= 6; ++mode)
+      s += "10 " + std::to_string(beta) + " " + std::to_string(mode) +
+           (mode == 3 ? " 1 0 1 0\n" : " 0 0 0 0\n");
+  return s;
+}
+const std::string kOrcaFlexHeader =
+    "RAOResponseUnits: degrees\nRAOWaveUnit: amplitude\nWavesReferredToBy: wavelength\n"
+    "RAOPhaseConvention: lags\nRAOPhaseRelativeToConvention: crest\nDraughts: []\n";
+
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInputRefused,
     ::testing::Values(
@@ -119,6 +139,26 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"rao_file_is_a_folder", kBench, "", "", "",
                  "--set vessel.motion=rao --set vessel.rao_file=../models",
                  "vessel.rao_file: " + (kSource / "models").string() + ": is a folder"},
+        // RAO files in the other formats (docs/vessel.md, "RAO file formats").
+        BadInput{"rao_wamit_mode", "", RaoScenario("ship.4"), "", "", "",
+                 "ship.4:7: I: 7 must be a mode 1..6", "ship.4", Wamit4({0}) + "10 0 7 1 0 1 0\n"},
+        BadInput{"rao_wamit_iperout", "", RaoScenario("ship.4"), "", "",
+                 "--set vessel.wamit_iperout=3",
+                 "ship.4: IPEROUT 3 (nondimensional infinite-depth wavenumber KL) is not read",
+                 "ship.4", Wamit4({0, 90, 180, 270})},
+        BadInput{"rao_wamit_half_circle", "", RaoScenario("ship.4"), "", "", "",
+                 "ship.4: headings cover only 0 to 180 deg of [0, 360): set vessel.rao_mirror",
+                 "ship.4", Wamit4({0, 90, 180})},
+        BadInput{"rao_orcaflex_choice", "", RaoScenario("ship.yml"), "", "", "",
+                 "ship.yml:3: WavesReferredToBy: 'wavelength' must be one of: period (s), "
+                 "frequency (rad/s), frequency (Hz)",
+                 "ship.yml", kOrcaFlexHeader},
+        BadInput{"rao_orcaflex_syntax", "", RaoScenario("ship.yaml"), "", "", "",
+                 "ship.yaml:2: YAML: end of sequence flow not found", "ship.yaml", "Draughts: [\n"},
+        BadInput{"rao_unknown_extension", "", RaoScenario("ship.txt"), "", "", "",
+                 "ship.txt: unknown RAO file extension '.txt'", "ship.txt", "1 2 3\n"},
+        BadInput{"rao_format_name", "", RaoScenario("ship.4"), "", "",
+                 "--set vessel.rao_format=aqwa", "vessel.rao_format", "ship.4", Wamit4({0})},
         // TOML syntax, unknown keys, wrong types.
         BadInput{"toml_syntax", "", "[run\nduration_s = 1\n", "", "", "", "toml_syntax.toml:1:"},
         BadInput{"unknown_key", "", MiniScenario("duraton_s = 5\n"), "", "", "",

@@ -201,13 +201,20 @@ SensorLayerConfig BuildSensors(const Scenario& s) {
 
 namespace {
 // vessel.rao_format and the format keys => the RAO readers' options (docs/vessel.md).
-RaoImportOptions RaoImportOptionsOf(const Scenario& s, double depth_m) {
+RaoImportOptions RaoImportOptionsOf(const Scenario& s, double depth_m,
+                                    const std::filesystem::path& scenario_dir) {
   RaoImportOptions o;
   o.format = s.Text("vessel.rao_format");
   o.wamit_ulen_m = s.Number("vessel.wamit_ulen_m");
   o.wamit_iperout = static_cast<int>(s.Integer("vessel.wamit_iperout"));
   o.mirror_about_centreline = s.Flag("vessel.rao_mirror");
   o.water_depth_m = depth_m;
+  if (!s.Text("vessel.mass_matrix_file").empty()) {
+    o.mass_matrix_file =
+        (scenario_dir / s.Text("vessel.mass_matrix_file")).lexically_normal().string();
+  }
+  o.water_density_kg_per_m3 = s.Number("vessel.water_density_kg_per_m3");
+  o.extra_roll_damping_N_m_s_per_rad = s.Number("vessel.extra_roll_damping_N_m_s_per_rad");
   return o;
 }
 }  // namespace
@@ -222,7 +229,7 @@ std::shared_ptr<const SimulationConfig::Crane> BuildCrane(
       (scenario_dir / s.Text("vessel.rao_file")).lexically_normal().string();
   RaoTable rao = [&] {
     try {
-      return LoadRaoTable(rao_path, RaoImportOptionsOf(s, depth));
+      return LoadRaoTable(rao_path, RaoImportOptionsOf(s, depth, scenario_dir));
     } catch (const std::exception& e) {
       throw ScenarioError(s.source_file() + ": vessel.rao_file: " + e.what());
     }

@@ -108,13 +108,24 @@ void AddCrane(ScenarioSchema& s) {
   rao.description = "RAO table, relative to the scenario file: .csv, WAMIT .4 or OrcaFlex .yml";
   s.Add(rao);
   // RAO file formats (docs/vessel.md, "RAO file formats").
-  s.Add(Choice("vessel.rao_format", "auto", {"auto", "csv", "wamit4", "orcaflex_yaml"},
-               "auto: by extension (.csv, .4, .yml/.yaml)"));
+  s.Add(Choice("vessel.rao_format", "auto",
+               {"auto", "csv", "wamit4", "orcaflex_yaml", "wamit_coefficients"},
+               "auto: by extension (.csv, .4, .yml/.yaml, .1)"));
   s.Add(Positive("vessel.wamit_ulen_m", "m", 1, 1e4, "WAMIT ULEN: the .4 rotations are xi*ULEN/A"));
   s.Add(Integer("vessel.wamit_iperout", 1, 1, 4,
                 "WAMIT IPEROUT of the .4 file: 1 period (s), 2 frequency (rad/s); 3, 4 refused"));
   s.Add(Flag("vessel.rao_mirror", false,
              "mirror a 0-180 deg table to 360 deg (hull symmetric about its centreline)"));
+  KeySpec mass_matrix;
+  mass_matrix.key = "vessel.mass_matrix_file";
+  mass_matrix.type = KeyType::kText;
+  mass_matrix.description =
+      "6 x 6 mass matrix (for RAOs from coefficients), relative to the scenario";
+  s.Add(mass_matrix);
+  s.Add(Positive("vessel.water_density_kg_per_m3", "kg/m^3", 1025, 2000,
+                 "dimensionalises WAMIT data"));
+  s.Add(Number("vessel.extra_roll_damping_N_m_s_per_rad", "N*m*s/rad", 0, 0, 1e13,
+               "linear roll damping added to B44 (RAOs from coefficients)"));
   s.Add(Choice("crane.joints", "servo", {"servo", "locked"},
                "slew and luff: held by stiff servos, or locked at their working angle"));
   s.Add(Positive("crane.servo_stiffness_N_m_per_rad", "N*m/rad", 1e11, 1e14,

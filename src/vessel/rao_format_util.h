@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,6 +56,11 @@ void ForEachLine(std::string_view text, F f) {
     f(++line_number, line);
   }
 }
+
+// A Fortran number (E or D exponent, optional '+') => double; nullopt if the token is not one.
+std::optional<double> FortranNumber(std::string_view token);
+// The whitespace-separated tokens of a line.
+std::vector<std::string_view> Tokens(std::string_view line);
 
 // The file's bytes; throws ConfigError "<path>: is a folder, ..." or "<path>: cannot open ...".
 std::string ReadRaoFile(const std::string& path);

@@ -18,6 +18,7 @@
 
 #include "plugin/registry.h"
 #include "vessel/rao_format_util.h"
+#include "vessel/rao_from_coefficients.h"
 
 namespace ahcsim {
 namespace {
@@ -30,6 +31,19 @@ std::string Extension(const std::string& path) {
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext;
 }
+
+void CheckIperout(int iperout, const std::string& source_name) {
+  if (iperout == 1 || iperout == 2) return;
+  std::string what = iperout == 3   ? " (nondimensional infinite-depth wavenumber KL)"
+                     : iperout == 4 ? " (nondimensional finite-depth wavenumber)"
+                                    : "";
+  throw ConfigError(source_name + ": IPEROUT " + std::to_string(iperout) + what +
+                    " is not read: the period column must be IPEROUT 1 (period in s) or 2 "
+                    "(frequency in rad/s); set vessel.wamit_iperout to 1 or 2, or re-run WAMIT "
+                    "with one of them");
+}
+
+}  // namespace
 
 // A Fortran number (E or D exponent) => double; nullopt if the token is not one.
 std::optional<double> FortranNumber(std::string_view token) {
@@ -56,19 +70,6 @@ std::vector<std::string_view> Tokens(std::string_view line) {
   }
   return tokens;
 }
-
-void CheckIperout(int iperout, const std::string& source_name) {
-  if (iperout == 1 || iperout == 2) return;
-  std::string what = iperout == 3   ? " (nondimensional infinite-depth wavenumber KL)"
-                     : iperout == 4 ? " (nondimensional finite-depth wavenumber)"
-                                    : "";
-  throw ConfigError(source_name + ": IPEROUT " + std::to_string(iperout) + what +
-                    " is not read: the period column must be IPEROUT 1 (period in s) or 2 "
-                    "(frequency in rad/s); set vessel.wamit_iperout to 1 or 2, or re-run WAMIT "
-                    "with one of them");
-}
-
-}  // namespace
 
 std::string ReadRaoFile(const std::string& path) {
   std::error_code ec;
@@ -113,21 +114,40 @@ double WrapHeading_deg(double heading_deg) {
   return h;
 }
 
+RaoTable RaosFromWamitCoefficients(const std::string& path_1, const RaoImportOptions& options) {
+  if (options.mass_matrix_file.empty()) {
+    throw ConfigError(path_1 +
+                      ": RAOs from WAMIT coefficients need the vessel's mass matrix: set "
+                      "vessel.mass_matrix_file (6 x 6, kg, kg m, kg m^2, about the reference "
+                      "point)");
+  }
+  WamitCoefficientOptions o;
+  o.ulen_m = options.wamit_ulen_m;
+  o.iperout = options.wamit_iperout;
+  o.water_density_kg_per_m3 = options.water_density_kg_per_m3;
+  o.g_m_per_s2 = options.g_m_per_s2;
+  return SolveRaos(ReadWamitCoefficients(path_1, o), LoadMassMatrix(options.mass_matrix_file),
+                   options.extra_roll_damping_N_m_s_per_rad, path_1);
+}
+
 RaoFormat RaoFormatOf(const std::string& path, const std::string& format) {
   if (format == "csv") return RaoFormat::kCsv;
   if (format == "wamit4") return RaoFormat::kWamit4;
   if (format == "orcaflex_yaml") return RaoFormat::kOrcaFlexYaml;
+  if (format == "wamit_coefficients") return RaoFormat::kWamitCoefficients;
   if (format != "auto") {
     throw ConfigError("RAO format '" + format +
-                      "' must be one of auto, csv, wamit4, orcaflex_yaml");
+                      "' must be one of auto, csv, wamit4, orcaflex_yaml, wamit_coefficients");
   }
   const std::string ext = Extension(path);
   if (ext == ".csv") return RaoFormat::kCsv;
   if (ext == ".4") return RaoFormat::kWamit4;
   if (ext == ".yml" || ext == ".yaml") return RaoFormat::kOrcaFlexYaml;
+  if (ext == ".1") return RaoFormat::kWamitCoefficients;
   throw ConfigError(path + ": unknown RAO file extension '" + ext +
-                    "' (.csv: ahcsim CSV, .4: WAMIT motions, .yml/.yaml: OrcaFlex vessel type); "
-                    "set vessel.rao_format to csv, wamit4 or orcaflex_yaml");
+                    "' (.csv: ahcsim CSV, .4: WAMIT motions, .yml/.yaml: OrcaFlex vessel type, "
+                    ".1: WAMIT coefficients); set vessel.rao_format to csv, wamit4, "
+                    "orcaflex_yaml or wamit_coefficients");
 }
 
 RaoTable LoadRaoTable(const std::string& path, const RaoImportOptions& options) {
@@ -141,6 +161,8 @@ RaoTable LoadRaoTable(const std::string& path, const RaoImportOptions& options) 
         return ParseWamit4(ReadRaoFile(path), path, options);
       case RaoFormat::kOrcaFlexYaml:
         return ParseOrcaFlexYaml(ReadRaoFile(path), path, options);
+      case RaoFormat::kWamitCoefficients:
+        return RaosFromWamitCoefficients(path, options);
       case RaoFormat::kCsv:
         break;
     }

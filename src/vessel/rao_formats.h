@@ -13,10 +13,11 @@
 
 namespace ahcsim {
 
-enum class RaoFormat { kCsv, kWamit4, kOrcaFlexYaml };
+enum class RaoFormat { kCsv, kWamit4, kOrcaFlexYaml, kWamitCoefficients };
 
 struct RaoImportOptions {
-  // "auto" (by extension: .csv, .4, .yml/.yaml), "csv", "wamit4" or "orcaflex_yaml".
+  // "auto" (by extension: .csv, .4, .yml/.yaml, .1), "csv", "wamit4", "orcaflex_yaml" or
+  // "wamit_coefficients" (.1 with .3 and .hst beside it: RAOs solved from the coefficients).
   std::string format = "auto";
   // WAMIT: the length ULEN the .4 file is nondimensionalised with (rotations by A/ULEN), and
   // its period column (IPEROUT: 1 period in s, 2 frequency in rad/s; 3 and 4 are refused).
@@ -27,6 +28,12 @@ struct RaoImportOptions {
   // Dispersion used to move an OrcaFlex phase origin to the reference point.
   double water_depth_m = std::numeric_limits<double>::infinity();
   double g_m_per_s2 = 9.81;
+  // Coefficient formats: the vessel's 6 × 6 mass matrix file (vessel/rao_from_coefficients.h),
+  // the water density that dimensionalises WAMIT's data, and a linear roll damping added to
+  // B44 (potential flow under-predicts roll damping).
+  std::string mass_matrix_file;
+  double water_density_kg_per_m3 = 1025.0;
+  double extra_roll_damping_N_m_s_per_rad = 0.0;
 };
 
 // (path, "auto" or a format name) => the format. Throws ConfigError naming the file, or the
@@ -44,6 +51,9 @@ RaoTable LoadRaoTable(const std::string& path, const RaoImportOptions& options);
 // against it. Nondimensional as WAMIT writes it: ξ_i / A for i = 1..3, ξ_i ULEN / A for 4..6.
 RaoTable ParseWamit4(std::string_view text, const std::string& source_name,
                      const RaoImportOptions& options);
+// WAMIT .1, .3, .hst (named by the .1 path) and options.mass_matrix_file => RAOs solved from
+// the coefficients (vessel/rao_from_coefficients.h).
+RaoTable RaosFromWamitCoefficients(const std::string& path_1, const RaoImportOptions& options);
 // OrcaFlex: a model or vessel-type YAML document; the first vessel type's first draught's
 // DisplacementRAOs, transferred from RAOOrigin to the vessel origin and from PhaseOrigin to it.
 RaoTable ParseOrcaFlexYaml(std::string_view text, const std::string& source_name,

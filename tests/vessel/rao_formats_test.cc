@@ -109,14 +109,15 @@ TEST(RaoFormat, ByExtensionOrByName) {
   EXPECT_EQ(RaoFormatOf("ship.yaml", "auto"), RaoFormat::kOrcaFlexYaml);
   EXPECT_EQ(RaoFormatOf("ship.txt", "wamit4"), RaoFormat::kWamit4);
   EXPECT_EQ(RaoFormatOf("ship.dat", "orcaflex_yaml"), RaoFormat::kOrcaFlexYaml);
+  EXPECT_EQ(RaoFormatOf("ship.1", "auto"), RaoFormat::kWamitCoefficients);
   try {
     RaoFormatOf("ship.dat", "auto");
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
                  "ship.dat: unknown RAO file extension '.dat' (.csv: ahcsim CSV, .4: WAMIT "
-                 "motions, .yml/.yaml: OrcaFlex vessel type); set vessel.rao_format to csv, "
-                 "wamit4 or orcaflex_yaml");
+                 "motions, .yml/.yaml: OrcaFlex vessel type, .1: WAMIT coefficients); set "
+                 "vessel.rao_format to csv, wamit4, orcaflex_yaml or wamit_coefficients");
   }
   EXPECT_THROW(RaoFormatOf("ship.4", "aqwa"), ConfigError);
 }

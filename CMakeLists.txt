@@ -28,6 +28,7 @@ find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)  # OrcaFlex vessel types (RAOs)
 find_package(Eigen3 REQUIRED NO_MODULE)  # RAOs solved from hydrodynamic coefficients
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)  # Capytaine datasets
 
 set(AHCSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -38,7 +39,7 @@ list(FILTER AHCSIM_CORE_SOURCES EXCLUDE REGEX "/src/(app|render)/")
 add_library(ahcsim_core STATIC ${AHCSIM_CORE_SOURCES})
 target_include_directories(ahcsim_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
 target_link_libraries(ahcsim_core PUBLIC mujoco::mujoco PkgConfig::TOMLPP Threads::Threads
-                      PRIVATE PkgConfig::YAMLCPP Eigen3::Eigen)
+                      PRIVATE PkgConfig::YAMLCPP Eigen3::Eigen PkgConfig::NETCDF)
 target_compile_options(ahcsim_core PRIVATE ${AHCSIM_WARNINGS})
 target_compile_definitions(ahcsim_core PUBLIC AHCSIM_VERSION="${PROJECT_VERSION}"
                            AHCSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

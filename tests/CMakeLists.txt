@@ -8,7 +8,8 @@ file(GLOB_RECURSE AHCSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 set(AHCSIM_ALLOC_TEST_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/cosim/step_allocation_test.cc)
 list(REMOVE_ITEM AHCSIM_TEST_SOURCES ${AHCSIM_ALLOC_TEST_SOURCE})
 add_executable(ahcsim_tests ${AHCSIM_TEST_SOURCES})
-target_link_libraries(ahcsim_tests PRIVATE ahcsim_app GTest::gtest GTest::gtest_main)
+target_link_libraries(ahcsim_tests PRIVATE ahcsim_app GTest::gtest GTest::gtest_main
+                      PkgConfig::NETCDF)  # the Capytaine test writes its dataset
 target_compile_options(ahcsim_tests PRIVATE ${AHCSIM_WARNINGS})
 target_compile_definitions(ahcsim_tests PRIVATE
   AHCSIM_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"

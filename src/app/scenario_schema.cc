@@ -109,8 +109,8 @@ void AddCrane(ScenarioSchema& s) {
   s.Add(rao);
   // RAO file formats (docs/vessel.md, "RAO file formats").
   s.Add(Choice("vessel.rao_format", "auto",
-               {"auto", "csv", "wamit4", "orcaflex_yaml", "wamit_coefficients"},
-               "auto: by extension (.csv, .4, .yml/.yaml, .1)"));
+               {"auto", "csv", "wamit4", "orcaflex_yaml", "wamit_coefficients", "capytaine_netcdf"},
+               "auto: by extension (.csv, .4, .yml/.yaml, .1, .nc)"));
   s.Add(Positive("vessel.wamit_ulen_m", "m", 1, 1e4, "WAMIT ULEN: the .4 rotations are xi*ULEN/A"));
   s.Add(Integer("vessel.wamit_iperout", 1, 1, 4,
                 "WAMIT IPEROUT of the .4 file: 1 period (s), 2 frequency (rad/s); 3, 4 refused"));

@@ -63,7 +63,8 @@ std::optional<double> FortranNumber(std::string_view token);
 std::vector<std::string_view> Tokens(std::string_view line);
 
 // The file's bytes; throws ConfigError "<path>: is a folder, ..." or "<path>: cannot open ...".
-std::string ReadRaoFile(const std::string& path);
+std::string ReadRaoFile(const std::string& path, const std::string& what = "RAO table",
+                        const std::string& expected = "an RAO table (CSV file)");
 
 // Heading in degrees => [0, 360).
 double WrapHeading_deg(double heading_deg);

@@ -71,12 +71,13 @@ std::vector<std::string_view> Tokens(std::string_view line) {
   return tokens;
 }
 
-std::string ReadRaoFile(const std::string& path) {
+std::string ReadRaoFile(const std::string& path, const std::string& what,
+                        const std::string& expected) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    throw ConfigError(path + ": is a folder, expected an RAO table (CSV file)");
+    throw ConfigError(path + ": is a folder, expected " + expected);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open RAO table");
+  if (!in) throw ConfigError(path + ": cannot open " + what);
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -114,20 +115,34 @@ double WrapHeading_deg(double heading_deg) {
   return h;
 }
 
-RaoTable RaosFromWamitCoefficients(const std::string& path_1, const RaoImportOptions& options) {
+namespace {
+void RequireMassMatrix(const std::string& path, const RaoImportOptions& options) {
   if (options.mass_matrix_file.empty()) {
-    throw ConfigError(path_1 +
-                      ": RAOs from WAMIT coefficients need the vessel's mass matrix: set "
+    throw ConfigError(path +
+                      ": RAOs from hydrodynamic coefficients need the vessel's mass matrix: set "
                       "vessel.mass_matrix_file (6 x 6, kg, kg m, kg m^2, about the reference "
                       "point)");
   }
+}
+}  // namespace
+
+RaoTable RaosFromWamitCoefficients(const std::string& path_1, const RaoImportOptions& options) {
+  RequireMassMatrix(path_1, options);
   WamitCoefficientOptions o;
   o.ulen_m = options.wamit_ulen_m;
   o.iperout = options.wamit_iperout;
   o.water_density_kg_per_m3 = options.water_density_kg_per_m3;
   o.g_m_per_s2 = options.g_m_per_s2;
-  return SolveRaos(ReadWamitCoefficients(path_1, o), LoadMassMatrix(options.mass_matrix_file),
+  const HydroCoefficients c = ReadWamitCoefficients(path_1, o);
+  return SolveRaos(c, LoadMassMatrix(options.mass_matrix_file),
                    options.extra_roll_damping_N_m_s_per_rad, path_1);
+}
+
+RaoTable RaosFromCapytaine(const std::string& path, const RaoImportOptions& options) {
+  RequireMassMatrix(path, options);
+  const HydroCoefficients c = ReadCapytaineDataset(path);
+  return SolveRaos(c, LoadMassMatrix(options.mass_matrix_file),
+                   options.extra_roll_damping_N_m_s_per_rad, path);
 }
 
 RaoFormat RaoFormatOf(const std::string& path, const std::string& format) {
@@ -135,19 +150,22 @@ RaoFormat RaoFormatOf(const std::string& path, const std::string& format) {
   if (format == "wamit4") return RaoFormat::kWamit4;
   if (format == "orcaflex_yaml") return RaoFormat::kOrcaFlexYaml;
   if (format == "wamit_coefficients") return RaoFormat::kWamitCoefficients;
+  if (format == "capytaine_netcdf") return RaoFormat::kCapytaineNetcdf;
   if (format != "auto") {
     throw ConfigError("RAO format '" + format +
-                      "' must be one of auto, csv, wamit4, orcaflex_yaml, wamit_coefficients");
+                      "' must be one of auto, csv, wamit4, orcaflex_yaml, wamit_coefficients, "
+                      "capytaine_netcdf");
   }
   const std::string ext = Extension(path);
   if (ext == ".csv") return RaoFormat::kCsv;
   if (ext == ".4") return RaoFormat::kWamit4;
   if (ext == ".yml" || ext == ".yaml") return RaoFormat::kOrcaFlexYaml;
   if (ext == ".1") return RaoFormat::kWamitCoefficients;
+  if (ext == ".nc") return RaoFormat::kCapytaineNetcdf;
   throw ConfigError(path + ": unknown RAO file extension '" + ext +
                     "' (.csv: ahcsim CSV, .4: WAMIT motions, .yml/.yaml: OrcaFlex vessel type, "
-                    ".1: WAMIT coefficients); set vessel.rao_format to csv, wamit4, "
-                    "orcaflex_yaml or wamit_coefficients");
+                    ".1: WAMIT coefficients, .nc: Capytaine dataset); set vessel.rao_format to "
+                    "csv, wamit4, orcaflex_yaml, wamit_coefficients or capytaine_netcdf");
 }
 
 RaoTable LoadRaoTable(const std::string& path, const RaoImportOptions& options) {
@@ -163,6 +181,8 @@ RaoTable LoadRaoTable(const std::string& path, const RaoImportOptions& options) 
         return ParseOrcaFlexYaml(ReadRaoFile(path), path, options);
       case RaoFormat::kWamitCoefficients:
         return RaosFromWamitCoefficients(path, options);
+      case RaoFormat::kCapytaineNetcdf:
+        return RaosFromCapytaine(path, options);
       case RaoFormat::kCsv:
         break;
     }

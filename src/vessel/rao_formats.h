@@ -13,11 +13,12 @@
 
 namespace ahcsim {
 
-enum class RaoFormat { kCsv, kWamit4, kOrcaFlexYaml, kWamitCoefficients };
+enum class RaoFormat { kCsv, kWamit4, kOrcaFlexYaml, kWamitCoefficients, kCapytaineNetcdf };
 
 struct RaoImportOptions {
   // "auto" (by extension: .csv, .4, .yml/.yaml, .1), "csv", "wamit4", "orcaflex_yaml" or
-  // "wamit_coefficients" (.1 with .3 and .hst beside it: RAOs solved from the coefficients).
+  // "wamit_coefficients" (.1 with .3 and .hst beside it: RAOs solved from the coefficients)
+  // or "capytaine_netcdf" (.nc).
   std::string format = "auto";
   // WAMIT: the length ULEN the .4 file is nondimensionalised with (rotations by A/ULEN), and
   // its period column (IPEROUT: 1 period in s, 2 frequency in rad/s; 3 and 4 are refused).
@@ -54,6 +55,8 @@ RaoTable ParseWamit4(std::string_view text, const std::string& source_name,
 // WAMIT .1, .3, .hst (named by the .1 path) and options.mass_matrix_file => RAOs solved from
 // the coefficients (vessel/rao_from_coefficients.h).
 RaoTable RaosFromWamitCoefficients(const std::string& path_1, const RaoImportOptions& options);
+// The same from a Capytaine NetCDF dataset.
+RaoTable RaosFromCapytaine(const std::string& path, const RaoImportOptions& options);
 // OrcaFlex: a model or vessel-type YAML document; the first vessel type's first draught's
 // DisplacementRAOs, transferred from RAOOrigin to the vessel origin and from PhaseOrigin to it.
 RaoTable ParseOrcaFlexYaml(std::string_view text, const std::string& source_name,

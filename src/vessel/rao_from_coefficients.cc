@@ -97,7 +97,7 @@ RaoTable SolveRaos(const HydroCoefficients& c, const Matrix6& mass,
 }
 
 Matrix6 LoadMassMatrix(const std::string& path) {
-  const std::string text = ReadRaoFile(path);
+  const std::string text = ReadRaoFile(path, "mass matrix", "a mass matrix file");
   Matrix6 m{};
   int row = 0;
   ForEachLine(text, [&](int line_number, std::string_view line) {

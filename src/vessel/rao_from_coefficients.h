@@ -59,4 +59,10 @@ struct WamitCoefficientOptions {
 HydroCoefficients ReadWamitCoefficients(const std::string& path_1,
                                         const WamitCoefficientOptions& options);
 
+// Capytaine's NetCDF dataset (separate_complex_values layout; SI units; e^{−iωt}, so
+// time_sign = −1; wave_direction in radians, the direction of propagation). Capytaine stores no
+// rotation centre: the coefficients are taken about ahcsim's reference point. Throws
+// ConfigError "<file>: <variable>: <problem>".
+HydroCoefficients ReadCapytaineDataset(const std::string& path);
+
 }  // namespace ahcsim

@@ -160,13 +160,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"rao_format_name", "", RaoScenario("ship.4"), "", "",
                  "--set vessel.rao_format=aqwa", "vessel.rao_format", "ship.4", Wamit4({0})},
         BadInput{"rao_coefficients_no_mass", "", RaoScenario("ship.1"), "", "", "",
-                 "ship.1: RAOs from WAMIT coefficients need the vessel's mass matrix: set "
+                 "ship.1: RAOs from hydrodynamic coefficients need the vessel's mass matrix: set "
                  "vessel.mass_matrix_file",
                  "ship.1", "10 3 3 1 1\n"},
-        BadInput{"rao_mass_matrix_not_positive", "", RaoScenario("ship.1"), "", "",
-                 "--set vessel.mass_matrix_file=ship.1",
-                 "ship.1:1: expected the fields M_i1 .. M_i6 (kg, kg m, kg m^2), got 5", "ship.1",
-                 "10 3 3 1 1\n"},
+        BadInput{"rao_capytaine_not_netcdf", "", RaoScenario("ship.nc"), "", "",
+                 "--set vessel.mass_matrix_file=mass.txt",
+                 "ship.nc: cannot open as NetCDF (a Capytaine dataset)", "ship.nc", "not netcdf\n"},
         // TOML syntax, unknown keys, wrong types.
         BadInput{"toml_syntax", "", "[run\nduration_s = 1\n", "", "", "", "toml_syntax.toml:1:"},
         BadInput{"unknown_key", "", MiniScenario("duraton_s = 5\n"), "", "", "",

@@ -110,14 +110,16 @@ TEST(RaoFormat, ByExtensionOrByName) {
   EXPECT_EQ(RaoFormatOf("ship.txt", "wamit4"), RaoFormat::kWamit4);
   EXPECT_EQ(RaoFormatOf("ship.dat", "orcaflex_yaml"), RaoFormat::kOrcaFlexYaml);
   EXPECT_EQ(RaoFormatOf("ship.1", "auto"), RaoFormat::kWamitCoefficients);
+  EXPECT_EQ(RaoFormatOf("ship.nc", "auto"), RaoFormat::kCapytaineNetcdf);
   try {
     RaoFormatOf("ship.dat", "auto");
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
                  "ship.dat: unknown RAO file extension '.dat' (.csv: ahcsim CSV, .4: WAMIT "
-                 "motions, .yml/.yaml: OrcaFlex vessel type, .1: WAMIT coefficients); set "
-                 "vessel.rao_format to csv, wamit4, orcaflex_yaml or wamit_coefficients");
+                 "motions, .yml/.yaml: OrcaFlex vessel type, .1: WAMIT coefficients, .nc: "
+                 "Capytaine dataset); set vessel.rao_format to csv, wamit4, orcaflex_yaml, "
+                 "wamit_coefficients or capytaine_netcdf");
   }
   EXPECT_THROW(RaoFormatOf("ship.4", "aqwa"), ConfigError);
 }

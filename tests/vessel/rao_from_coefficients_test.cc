@@ -5,6 +5,7 @@
 #include "vessel/rao_from_coefficients.h"
 
 #include <gtest/gtest.h>
+#include <netcdf.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -255,8 +256,130 @@ TEST(RaoFromCoefficients, MassMatrixMustBeSixBySixSymmetricPositiveDefinite) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
               one +
-                  ": RAOs from WAMIT coefficients need the vessel's mass matrix: set "
+                  ": RAOs from hydrodynamic coefficients need the vessel's mass matrix: set "
                   "vessel.mass_matrix_file (6 x 6, kg, kg m, kg m^2, about the reference point)");
+  }
+}
+
+// ---- Capytaine: the same box as a NetCDF dataset written through the NetCDF library ----------
+
+void Check(int status) {
+  ASSERT_EQ(status, NC_NOERR) << nc_strerror(status);
+}
+
+// Capytaine's layout after separate_complex_values: DOFs as string coordinates, here in
+// alphabetical order (as Capytaine may reorder them), forces in e^{−iωt} (conj of WAMIT's),
+// the excitation split into diffraction and Froude–Krylov parts, wave_direction in radians.
+fs::path WriteCapytaineBox(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("ahcsim_coeff_" + std::to_string(::getpid()) + "_" + name + ".nc");
+  const std::vector<double> omegas = [] {
+    std::vector<double> w = Omegas();
+    std::sort(w.begin(), w.end());
+    return w;
+  }();
+  const std::array<const char*, 6> dofs = {"Heave", "Pitch", "Roll", "Surge", "Sway", "Yaw"};
+  const std::array<int, 6> ahcsim_of = {2, 4, 3, 0, 1, 5};
+  int nc = 0;
+  nc_create(p.c_str(), NC_NETCDF4 | NC_CLOBBER, &nc);
+  int d_w, d_b, d_r, d_i, d_c;
+  nc_def_dim(nc, "omega", omegas.size(), &d_w);
+  nc_def_dim(nc, "wave_direction", kHeadings.size(), &d_b);
+  nc_def_dim(nc, "radiating_dof", 6, &d_r);
+  nc_def_dim(nc, "influenced_dof", 6, &d_i);
+  nc_def_dim(nc, "complex", 2, &d_c);
+  int v_w, v_b, v_r, v_i, v_a, v_bb, v_k, v_fd, v_fk;
+  nc_def_var(nc, "omega", NC_DOUBLE, 1, &d_w, &v_w);
+  nc_def_var(nc, "wave_direction", NC_DOUBLE, 1, &d_b, &v_b);
+  nc_def_var(nc, "radiating_dof", NC_STRING, 1, &d_r, &v_r);
+  nc_def_var(nc, "influenced_dof", NC_STRING, 1, &d_i, &v_i);
+  const int amd[3] = {d_w, d_r, d_i};
+  nc_def_var(nc, "added_mass", NC_DOUBLE, 3, amd, &v_a);
+  nc_def_var(nc, "radiation_damping", NC_DOUBLE, 3, amd, &v_bb);
+  const int kd[2] = {d_i, d_r};
+  nc_def_var(nc, "hydrostatic_stiffness", NC_DOUBLE, 2, kd, &v_k);
+  const int fd[4] = {d_w, d_b, d_i, d_c};
+  nc_def_var(nc, "diffraction_force", NC_DOUBLE, 4, fd, &v_fd);
+  nc_def_var(nc, "Froude_Krylov_force", NC_DOUBLE, 4, fd, &v_fk);
+  nc_enddef(nc);
+  nc_put_var_double(nc, v_w, omegas.data());
+  std::vector<double> beta_rad;
+  for (double b : kHeadings) beta_rad.push_back(b * kPi / 180);
+  nc_put_var_double(nc, v_b, beta_rad.data());
+  std::vector<const char*> names(dofs.begin(), dofs.end());
+  nc_put_var_string(nc, v_r, names.data());
+  nc_put_var_string(nc, v_i, names.data());
+  std::vector<double> a, b, fdiff, ffk;
+  for (double w : omegas) {
+    for (int j = 0; j < 6; ++j) {
+      for (int i = 0; i < 6; ++i) {
+        const int r = ahcsim_of[j], c = ahcsim_of[i];
+        const bool heave = r == 2 && c == 2, roll = r == 3 && c == 3;
+        a.push_back(heave ? kA33_kg : roll ? A44(w) : 0.0);
+        b.push_back(heave ? B33(w) : roll ? B44(w) : 0.0);
+      }
+    }
+    for (double beta : kHeadings) {
+      for (int i = 0; i < 6; ++i) {
+        const int c = ahcsim_of[i];
+        const std::complex<double> f = std::conj(c == 2 ? F3(w, beta) : c == 3 ? F4(w, beta) : 0.0);
+        const std::complex<double> fk = 0.3 * f;  // any split: the sum is the excitation
+        for (const auto& [vec, part] : {std::pair{&fdiff, f - fk}, std::pair{&ffk, fk}}) {
+          vec->push_back(part.real());
+          vec->push_back(part.imag());
+        }
+      }
+    }
+  }
+  std::vector<double> k(36, 0.0);
+  k[0 * 6 + 0] = kC33_N_per_m;      // Heave, Heave
+  k[2 * 6 + 2] = kC44_N_m_per_rad;  // Roll, Roll
+  nc_put_var_double(nc, v_a, a.data());
+  nc_put_var_double(nc, v_bb, b.data());
+  nc_put_var_double(nc, v_k, k.data());
+  nc_put_var_double(nc, v_fd, fdiff.data());
+  nc_put_var_double(nc, v_fk, ffk.data());
+  Check(nc_close(nc));
+  return p;
+}
+
+// Tolerance 1e-9 against the 1-DOF formula, as for WAMIT: the dataset holds doubles.
+TEST(RaoFromCoefficients, CapytaineDatasetReproducesTheSameRaos) {
+  const RaoTable capytaine = LoadRaoTable(WriteCapytaineBox("box").string(), BoxOptions());
+  const RaoTable wamit = LoadRaoTable(WriteWamitBox("for_capytaine").string(), BoxOptions());
+  ASSERT_EQ(capytaine.omegas_rad_per_s().size(), wamit.omegas_rad_per_s().size());
+  for (std::size_t i = 0; i < capytaine.omegas_rad_per_s().size(); ++i) {
+    const double w = capytaine.omegas_rad_per_s()[i];
+    for (std::size_t j = 0; j < capytaine.headings_deg().size(); ++j) {
+      const double beta = capytaine.headings_deg()[j];
+      EXPECT_NEAR(beta, kHeadings[j], 1e-9);
+      const auto heave = OneDof(w, kMass_kg, kA33_kg, B33(w), kC33_N_per_m, F3(w, beta));
+      const auto roll =
+          OneDof(w, kRollInertia_kg_m2, A44(w), B44(w), kC44_N_m_per_rad, F4(w, beta));
+      EXPECT_LE(std::abs(capytaine.Node(Dof::kHeave, i, j) - heave), 1e-9 * std::abs(heave));
+      EXPECT_LE(std::abs(capytaine.Node(Dof::kRoll, i, j) - roll), 1e-9 * std::abs(roll) + 1e-15);
+      EXPECT_LE(std::abs(capytaine.Node(Dof::kHeave, i, j) - wamit.Node(Dof::kHeave, i, j)),
+                1e-9 * std::abs(heave));
+    }
+  }
+}
+
+TEST(RaoFromCoefficients, CapytaineMissingVariableIsNamed) {
+  const fs::path p =
+      fs::temp_directory_path() / ("ahcsim_coeff_" + std::to_string(::getpid()) + "_empty.nc");
+  int nc = 0, d = 0, v = 0;
+  nc_create(p.c_str(), NC_NETCDF4 | NC_CLOBBER, &nc);
+  nc_def_dim(nc, "omega", 1, &d);
+  nc_def_var(nc, "omega", NC_DOUBLE, 1, &d, &v);
+  nc_enddef(nc);
+  const double w = 0.5;
+  nc_put_var_double(nc, v, &w);
+  nc_close(nc);
+  try {
+    LoadRaoTable(p.string(), BoxOptions());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), p.string() + ": wave_direction: missing variable");
   }
 }
 

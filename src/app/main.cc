@@ -1,10 +1,11 @@
-// ahcsim command-line interface: run, render, info, sweep, merge.
+// ahcsim command-line interface: run, render, info, sweep, merge, plot-rao.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "app/build.h"
 #include "app/info.h"
 #include "app/interrupt.h"
+#include "app/rao_plot.h"
 #include "app/regress_command.h"
 #include "app/run.h"
 #include "app/sweep_command.h"
@@ -68,6 +69,24 @@ int main(int argc, char** argv) {
                     "output folder (default renders/<sweep>/)");
   merge->add_flag("-q,--quiet", merge_options.quiet, "no final summary line");
 
+  ahcsim::PlotRaoOptions plot_rao;
+  CLI::App* plot = app.add_subcommand(
+      "plot-rao", "Plot an RAO file's amplitudes and phases per DOF and heading (PNG)");
+  plot->add_option("file", plot_rao.file, "RAO file: .csv, .4, .yml/.yaml, .1, .nc")->required();
+  plot->add_option("-o,--output", plot_rao.output_dir,
+                   "output folder (default renders/<file stem>_rao/)");
+  plot->add_option("--format", plot_rao.import.format, "as vessel.rao_format (default auto)");
+  plot->add_option("--wamit-ulen", plot_rao.import.wamit_ulen_m, "as vessel.wamit_ulen_m, m");
+  plot->add_option("--wamit-iperout", plot_rao.import.wamit_iperout, "as vessel.wamit_iperout");
+  plot->add_flag("--mirror", plot_rao.import.mirror_about_centreline, "as vessel.rao_mirror");
+  plot->add_option("--mass-matrix", plot_rao.import.mass_matrix_file,
+                   "as vessel.mass_matrix_file (coefficient formats)");
+  plot->add_option("--water-density", plot_rao.import.water_density_kg_per_m3,
+                   "as vessel.water_density_kg_per_m3");
+  plot->add_option("--extra-roll-damping", plot_rao.import.extra_roll_damping_N_m_s_per_rad,
+                   "as vessel.extra_roll_damping_N_m_s_per_rad");
+  plot->add_flag("-q,--quiet", plot_rao.quiet, "no final line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -80,6 +99,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("regress")) return ahcsim::RegressCommand(regress_options);
   if (app.got_subcommand("sweep")) return ahcsim::SweepCommand(sweep_options);
   if (app.got_subcommand("merge")) return ahcsim::MergeCommand(merge_options);
+  if (app.got_subcommand("plot-rao")) return ahcsim::PlotRaoCommand(plot_rao);
   try {
     const ahcsim::Scenario scenario = ahcsim::LoadScenarioFile(scenario_path, sets);
     if (app.got_subcommand("render"))

@@ -39,9 +39,19 @@ const std::string kGenericCsv = std::string(AHCSIM_SOURCE_DIR) + "/models/rao/ge
 
 // ---- helpers ----------------------------------------------------------------------------------
 
+// The test's files live in one folder per process, removed when the binary exits.
+const std::filesystem::path& TempDir() {
+  static const struct Dir {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("ahcsim_rao_formats_" + std::to_string(::getpid()));
+    Dir() { std::filesystem::create_directories(path); }
+    ~Dir() { std::filesystem::remove_all(path); }
+  } dir;
+  return dir.path;
+}
+
 std::filesystem::path WriteTemp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("ahcsim_rao_formats_" + std::to_string(::getpid()) + "_" + name);
+  const auto path = TempDir() / name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

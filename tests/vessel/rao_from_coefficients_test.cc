@@ -66,11 +66,19 @@ std::string Printf(const char* format, auto... args) {
   return buffer;
 }
 
+// The test's files live in one folder per process, removed when the binary exits.
+const fs::path& TempDir() {
+  static const struct Dir {
+    fs::path path = fs::temp_directory_path() / ("ahcsim_coeff_" + std::to_string(::getpid()));
+    Dir() { fs::create_directories(path); }
+    ~Dir() { fs::remove_all(path); }
+  } dir;
+  return dir.path;
+}
+
 // The WAMIT files of the box, nondimensionalised as WAMIT does (ULEN 2 m): returns the .1 path.
 fs::path WriteWamitBox(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ahcsim_coeff_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path stem = dir / name;
+  const fs::path stem = TempDir() / name;
   std::ofstream one(stem.string() + ".1"), three(stem.string() + ".3"), hst(stem.string() + ".hst");
   // The zero- and infinite-frequency limits first, as WAMIT writes them (A only).
   one << Printf("%.17g 3 3 %.17g\n", 0.0, 1.3 * kA33_kg / (kRho * std::pow(kUlen, 3)));
@@ -106,8 +114,7 @@ Matrix6 BoxMass() {
 }
 
 fs::path WriteMass(const std::string& name, const Matrix6& m) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("ahcsim_coeff_" + std::to_string(::getpid()) + "_" + name + ".txt");
+  const fs::path p = TempDir() / (name + ".txt");
   std::ofstream out(p);
   out << "# 6 x 6 mass matrix\n";
   for (const auto& row : m) {
@@ -215,8 +222,7 @@ TEST(RaoFromCoefficients, ExtraRollDampingAddsToB44) {
 }
 
 std::string MassError(const std::string& name, const std::string& text) {
-  const fs::path p =
-      fs::temp_directory_path() / ("ahcsim_coeff_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p = TempDir() / name;
   std::ofstream(p) << text;
   try {
     LoadMassMatrix(p.string());
@@ -271,8 +277,7 @@ void Check(int status) {
 // alphabetical order (as Capytaine may reorder them), forces in e^{−iωt} (conj of WAMIT's),
 // the excitation split into diffraction and Froude–Krylov parts, wave_direction in radians.
 fs::path WriteCapytaineBox(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("ahcsim_coeff_" + std::to_string(::getpid()) + "_" + name + ".nc");
+  const fs::path p = TempDir() / (name + ".nc");
   const std::vector<double> omegas = [] {
     std::vector<double> w = Omegas();
     std::sort(w.begin(), w.end());
@@ -365,8 +370,7 @@ TEST(RaoFromCoefficients, CapytaineDatasetReproducesTheSameRaos) {
 }
 
 TEST(RaoFromCoefficients, CapytaineMissingVariableIsNamed) {
-  const fs::path p =
-      fs::temp_directory_path() / ("ahcsim_coeff_" + std::to_string(::getpid()) + "_empty.nc");
+  const fs::path p = TempDir() / "empty.nc";
   int nc = 0, d = 0, v = 0;
   nc_create(p.c_str(), NC_NETCDF4 | NC_CLOBBER, &nc);
   nc_def_dim(nc, "omega", 1, &d);

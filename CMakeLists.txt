@@ -26,6 +26,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
+pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)  # OrcaFlex vessel types (RAOs)
+find_package(Eigen3 REQUIRED NO_MODULE)  # RAOs solved from hydrodynamic coefficients
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)  # Capytaine datasets
 
 set(AHCSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -62,6 +65,8 @@ target_compile_definitions(ahcsim_base PUBLIC AHCSIM_VERSION="${PROJECT_VERSION}
 ahcsim_layer(ahcsim_model
              DIRS src/plugin src/scenario src/sea src/vessel src/hydro src/sensors src/control
              LINKS ahcsim_base mujoco::mujoco PkgConfig::TOMLPP)
+# The RAO importers (src/vessel/): OrcaFlex YAML, the 6-DOF frequency-domain solve, Capytaine.
+target_link_libraries(ahcsim_model PRIVATE PkgConfig::YAMLCPP Eigen3::Eigen PkgConfig::NETCDF)
 # 2 the hydraulic-actuator plugin (plant physics and controllers), the co-simulation loop with
 # its metrics, and the studies (sweeps, regression suites) as data.
 ahcsim_layer(ahcsim_hydraulic DIRS plugins/hydraulic LINKS ahcsim_model)

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "plugin/registry.h"
+#include "io/errors.h"
 #include "sea/wave_field.h"
 #include "vessel/rao_format_util.h"
 #include "vessel/rao_formats.h"

@@ -40,7 +40,7 @@ class RaoTable {
   // one row per (ω, heading, dof) node; '#' lines and blank lines are ignored. The nodes must form
   // a full grid: every dof at every ω × heading. ω > 0 rad/s, heading in [0, 360) deg,
   // amplitude >= 0 (m/m or rad/m), phase in degrees (lead, see above).
-  // Throws ConfigError (plugin/registry.h) as "<file>:<line>: <column>: <problem>", e.g.
+  // Throws ConfigError (io/errors.h) as "<file>:<line>: <column>: <problem>", e.g.
   //   "models/rao/x.csv:12: amplitude: -1 must be >= 0".
   static RaoTable Load(const std::string& path);
   // The same from text in memory; source_name stands in for the file name in messages.

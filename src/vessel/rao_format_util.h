@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "plugin/registry.h"
+#include "io/errors.h"
 #include "vessel/rao.h"
 
 namespace ahcsim {

@@ -16,7 +16,7 @@
 #include <tuple>
 #include <vector>
 
-#include "plugin/registry.h"
+#include "io/errors.h"
 #include "vessel/rao_format_util.h"
 #include "vessel/rao_from_coefficients.h"
 

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <tuple>
 
-#include "plugin/registry.h"
+#include "io/errors.h"
 #include "vessel/rao_format_util.h"
 
 namespace ahcsim {

@@ -1,15 +1,12 @@
 #include "app/build.h"
 
-#include <charconv>
 #include <filesystem>
 #include <stdexcept>
 
-#include "app/dob_ancc_plus_keys.h"
 #include "app/fault_config.h"
 #include "app/scenario_schema.h"
-#include "plugins/hydraulic/control/dob_ancc.h"
-#include "plugins/hydraulic/control/open_loop.h"
-#include "plugins/hydraulic/control/pid.h"
+#include "io/number_format.h"
+#include "plugins/hydraulic/control/controller_kinds.h"
 #include "plugins/hydraulic/control/tip_reference.h"
 #include "plugins/hydraulic/cylinder_plugin.h"
 #include "sea/spectrum.h"
@@ -41,46 +38,11 @@ auto Checked(const Scenario& s, const std::string& prefix, F&& make) {
   }
 }
 
-// Shortest text that parses back to the same double (overrides must not lose precision).
-std::string ExactText(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 }  // namespace
 
 NominalModel BuildNominal(const Scenario& s) {
-  const std::string p = "controller.nominal.";
-  NominalModel n;
-  n.mass_kg = s.Number(p + "mass_kg");
-  n.A_i_m2 = s.Number(p + "A_i_m2");
-  n.A_o_m2 = s.Number(p + "A_o_m2");
-  n.stroke_m = s.Number(p + "stroke_m");
-  n.V_i_dead_m3 = s.Number(p + "V_i_dead_m3");
-  n.V_o_dead_m3 = s.Number(p + "V_o_dead_m3");
-  n.beta_Pa = s.Number(p + "beta_Pa");
-  n.C_ip_m3_per_s_Pa = s.Number(p + "C_ip_m3_per_s_Pa");
-  n.P_s_Pa = s.Number(p + "P_s_Pa");
-  n.P_t_Pa = s.Number(p + "P_t_Pa");
-  n.k_v = s.Number(p + "k_v");
-  return n;
+  return ReadNominalModel(s.values());
 }
-
-namespace {
-
-SensorImpairment BuildImpairment(const Scenario& s, const std::string& name) {
-  const std::string p = "sensors." + name + ".";
-  SensorImpairment i;
-  i.rate_hz = s.Number(p + "rate_hz");
-  i.delay_s = s.Number(p + "delay_s");
-  i.noise_std = s.Number(p + "noise_std");
-  i.bias = s.Number(p + "bias");
-  i.quantisation = s.Number(p + "quantisation");
-  return i;
-}
-
-}  // namespace
 
 PluginRegistry MakeDefaultRegistry() {
   PluginRegistry r;
@@ -135,65 +97,13 @@ std::shared_ptr<const HeaveSignal> BuildHeave(const Scenario& s) {
 
 std::shared_ptr<const Controller> BuildController(const Scenario& s) {
   const std::string& type = s.Text("controller.type");
-  if (type == "passive") return MakePassive();
-  if (type == "open_loop") {
-    const std::string p = "controller.open_loop.";
-    OpenLoopConfig c;
-    const std::string& mode = s.Text(p + "mode");
-    c.mode = mode == "constant" ? OpenLoopMode::kConstant
-             : mode == "sine"   ? OpenLoopMode::kSine
-                                : OpenLoopMode::kTable;
-    c.value = s.Number(p + "value");
-    c.amplitude = s.Number(p + "amplitude");
-    c.frequency_Hz = s.Number(p + "frequency_Hz");
-    c.phase_rad = s.Number(p + "phase_rad");
-    c.start_s = s.Number(p + "start_s");
-    c.stop_s = s.Number(p + "stop_s");
-    if (c.mode == OpenLoopMode::kTable) {
-      if (!s.Has(p + "table"))
-        throw ScenarioError(s.source_file() + ": " + p + "table: required when mode = \"table\"");
-      for (const auto& row : s.Table(p + "table")) c.table.emplace_back(row[0], row[1]);
-    }
-    return Checked(s, p, [&] { return MakeOpenLoop(c); });
-  }
-  if (type == "pid") {
-    const std::string p = "controller.pid.";
-    PidConfig c;
-    c.Kp_V_per_m = s.Number(p + "Kp_V_per_m");
-    c.Ki_V_per_m_s = s.Number(p + "Ki_V_per_m_s");
-    c.Kd_V_s_per_m = s.Number(p + "Kd_V_s_per_m");
-    c.k_x_per_V = s.Number(p + "k_x_per_V");
-    c.u_limit_V = s.Number(p + "u_limit_V");
-    return Checked(s, p, [&] { return MakePid(c); });
-  }
-  if (type == "dob_ancc_plus") return BuildDobAnccPlus(s);
-  const std::string p = "controller.dob_ancc.";
-  DobAnccConfig c;
-  c.nominal = BuildNominal(s);
-  c.k11 = s.Number(p + "k11");
-  c.k21 = s.Number(p + "k21");
-  c.k13 = s.Number(p + "k13");
-  c.k12 = s.Number(p + "k12");
-  c.eta1 = s.Number(p + "eta1");
-  c.eta2 = s.Number(p + "eta2");
-  c.b1_initial_N_s_per_m = s.Number(p + "b1_initial_N_s_per_m");
-  c.b2_initial_kg_per_m = s.Number(p + "b2_initial_kg_per_m");
-  c.observer_enabled = s.Flag(p + "observer");
-  c.adaptation_enabled = s.Flag(p + "adaptation");
-  return Checked(s, p, [&] { return MakeDobAncc(c); });
+  const ControllerKind* kind = FindControllerKind(type);
+  if (!kind) throw ScenarioError(s.source_file() + ": controller.type: unknown \"" + type + "\"");
+  return Checked(s, "controller." + type + ".", [&] { return kind->make(s.values()); });
 }
 
 SensorLayerConfig BuildSensors(const Scenario& s) {
-  SensorLayerConfig c;
-  c.mru = BuildImpairment(s, "mru");
-  c.mru_rate_noise_std_m_per_s = s.Number("sensors.mru.rate_noise_std");
-  c.mru_accel_noise_std_m_per_s2 = s.Number("sensors.mru.accel_noise_std");
-  c.mru_angle_noise_std_rad = s.Number("sensors.mru.angle_noise_std");
-  c.stroke = BuildImpairment(s, "stroke");
-  c.stroke_rate_source = s.Text("sensors.stroke.rate_source") == "differentiated"
-                             ? StrokeRateSource::kDifferentiated
-                             : StrokeRateSource::kMeasured;
-  c.pressure = BuildImpairment(s, "pressure");
+  SensorLayerConfig c = SensorLayerParams().Read(s.values(), "sensors.");
   c.seed = static_cast<std::uint64_t>(s.Integer("seed"));
   return c;
 }
@@ -228,13 +138,9 @@ std::shared_ptr<const SimulationConfig::Crane> BuildCrane(
   k.payout_speed_m_per_s = s.Number("line.payout_speed_m_per_s");
   k.payout_start_s = s.Number("line.payout_start_s");
   k.payout_stop_s = s.Number("line.payout_stop_s");
-  k.hydro.mass_kg = s.Has("plant.payload_mass_kg") ? s.Number("plant.payload_mass_kg") : 50000.0;
+  if (s.Has("plant.payload_mass_kg")) k.hydro.mass_kg = s.Number("plant.payload_mass_kg");
   k.hydrodynamics = s.Flag("payload.hydrodynamics");
-  k.hydro.displaced_volume_m3 = s.Number("payload.displaced_volume_m3");
-  k.hydro.height_m = s.Number("payload.height_m");
-  k.hydro.projected_area_z_m2 = s.Number("payload.projected_area_z_m2");
-  k.hydro.drag_coefficient_z = s.Number("payload.drag_coefficient_z");
-  k.hydro.added_mass_coefficient_z = s.Number("payload.added_mass_coefficient_z");
+  hydro::PayloadHydroParams().Read(s.values(), "payload.", &k.hydro);
   return crane;
 }
 
@@ -248,9 +154,9 @@ SimulationConfig BuildSimulationConfig(const Scenario& s) {
     const std::string attr = key.substr(6);
     if (attr == "payload_mass_kg" || attr == "payload_weight" || attr == "initial_stroke_m")
       continue;
-    c.plugin_overrides[c.cylinder_instance + ":" + attr] = std::holds_alternative<double>(value)
-                                                               ? ExactText(std::get<double>(value))
-                                                               : std::get<std::string>(value);
+    c.plugin_overrides[c.cylinder_instance + ":" + attr] =
+        std::holds_alternative<double>(value) ? ShortestNumber(std::get<double>(value))
+                                              : std::get<std::string>(value);
   }
   if (s.Has("plant.payload_mass_kg")) c.payload_mass_kg = s.Number("plant.payload_mass_kg");
   c.payload_weight = s.Flag("plant.payload_weight");

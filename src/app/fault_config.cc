@@ -1,26 +1,15 @@
 #include "app/fault_config.h"
 
-#include <charconv>
-
 #include "app/build.h"
+#include "config/schema_literals.h"
+#include "io/number_format.h"
+#include "plugins/hydraulic/control/controller_kinds.h"
 #include "plugins/hydraulic/control/fault_supervisor.h"
 
 namespace ahcsim {
 namespace {
 
-KeySpec Number(std::string key, std::string unit, double def, double min, double max,
-               std::string description, bool min_inclusive = true) {
-  KeySpec k;
-  k.key = std::move(key);
-  k.type = KeyType::kNumber;
-  k.unit = std::move(unit);
-  k.default_number = def;
-  k.min = min;
-  k.max = max;
-  k.min_inclusive = min_inclusive;
-  k.description = std::move(description);
-  return k;
-}
+using namespace schema_literals;  // NOLINT: the literal keys below
 
 // A fault's start time: optional; giving it switches the fault on.
 KeySpec Start(const std::string& fault, const std::string& description) {
@@ -29,25 +18,8 @@ KeySpec Start(const std::string& fault, const std::string& description) {
   return k;
 }
 
-KeySpec Choice(std::string key, std::string def, std::vector<std::string> choices,
-               std::string description) {
-  KeySpec k;
-  k.key = std::move(key);
-  k.type = KeyType::kText;
-  k.default_text = std::move(def);
-  k.choices = std::move(choices);
-  k.description = std::move(description);
-  return k;
-}
-
 constexpr const char* kFaultNames[] = {"mru_dropout",         "mru_bias_drift", "stroke_sensor",
                                        "pressure_transducer", "valve_stuck",    "supply_loss"};
-
-std::string ExactText(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 bool On(const Scenario& s, const std::string& fault) {
   return s.Has("faults." + fault + ".start_s");
@@ -74,23 +46,17 @@ SignalFault Signal(const Scenario& s, const std::string& fault) {
   return f;
 }
 
+const std::string kSupervisor = "controller.supervisor.";
+
 FaultSupervisorConfig SupervisorConfig(const Scenario& s) {
-  const std::string p = "controller.supervisor.";
   FaultSupervisorConfig c;
-  c.nominal = BuildNominal(s);
-  c.ramp_s = s.Number(p + "ramp_s");
-  c.stale_window_s = s.Number(p + "stale_window_s");
-  c.pressure_stale_window_s = s.Number(p + "pressure_stale_window_s");
-  c.heave_residual_m = s.Number(p + "heave_residual_m");
-  c.stroke_residual_m = s.Number(p + "stroke_residual_m");
-  c.flow_residual_m_per_s = s.Number(p + "flow_residual_m_per_s");
-  c.pressure_min_Pa = s.Number(p + "pressure_min_Pa");
-  c.pressure_max_Pa = s.Number(p + "pressure_max_Pa");
-  c.supply_collapse_Pa = s.Number(p + "supply_collapse_Pa");
+  c.nominal = ReadNominalModel(s.values());
+  FaultSupervisorParams().Read(s.values(), kSupervisor, &c);
   // The datasheet spool the controllers are told about (controller.nominal.spool_*).
-  c.spool_dynamics = s.Text("controller.nominal.spool_dynamics") == "second_order";
-  c.spool_natural_frequency_Hz = s.Number("controller.nominal.spool_natural_frequency_Hz");
-  c.spool_damping_ratio = s.Number("controller.nominal.spool_damping_ratio");
+  const NominalLoads loads = ReadNominalLoads(s.values());
+  c.spool_dynamics = loads.spool_dynamics;
+  c.spool_natural_frequency_Hz = loads.spool_natural_frequency_Hz;
+  c.spool_damping_ratio = loads.spool_damping_ratio;
   return c;
 }
 
@@ -116,34 +82,15 @@ void AddFaultKeys(ScenarioSchema& s) {
   s.Add(Number("faults.supply_loss.ramp_s", "s", 0, 0, 1e6,
                "time for the supply pressure to reach tank; 0: at once"));
 
-  const std::string p = "controller.supervisor.";
   KeySpec enabled;
-  enabled.key = p + "enabled";
+  enabled.key = kSupervisor + "enabled";
   enabled.type = KeyType::kBool;
   enabled.default_bool = true;
   enabled.description =
       "fault supervisor around every controller but passive and open_loop: detects sensor and "
       "actuator faults from the measurements and goes to the safe state (docs/faults.md)";
   s.Add(enabled);
-  const FaultSupervisorConfig d;
-  s.Add(Number(p + "ramp_s", "s", d.ramp_s, 0, 100,
-               "MRU faults: spool ramp to closed before the blocking valves close"));
-  s.Add(Number(p + "stale_window_s", "s", d.stale_window_s, 0, 100,
-               "a signal unchanged this long while it should move is stale", false));
-  s.Add(Number(p + "pressure_stale_window_s", "s", d.pressure_stale_window_s, 0, 100,
-               "a chamber pressure unchanged this long while the stroke moves is stale", false));
-  s.Add(Number(p + "heave_residual_m", "m", d.heave_residual_m, 0, 100,
-               "MRU heave against its integrated heave rate", false));
-  s.Add(Number(p + "stroke_residual_m", "m", d.stroke_residual_m, 0, 100,
-               "stroke against its integrated stroke rate", false));
-  s.Add(Number(p + "flow_residual_m_per_s", "m/s", d.flow_residual_m_per_s, 0, 100,
-               "stroke rate against the valve model's rate, both chambers", false));
-  s.Add(Number(p + "pressure_min_Pa", "Pa", d.pressure_min_Pa, -1e9, 1e9,
-               "a transducer reading below this is broken"));
-  s.Add(Number(p + "pressure_max_Pa", "Pa", d.pressure_max_Pa, -1e9, 1e9,
-               "a transducer reading above this is broken"));
-  s.Add(Number(p + "supply_collapse_Pa", "Pa", d.supply_collapse_Pa, 0, 1e9,
-               "both chambers below this with the spool open: supply lost", false));
+  s.Add(FaultSupervisorParams().Specs(kSupervisor));
 }
 
 void ApplyFaults(const Scenario& s, SimulationConfig* c) {
@@ -163,12 +110,12 @@ void ApplyFaults(const Scenario& s, SimulationConfig* c) {
   const std::string cyl = c->cylinder_instance + ":";
   if (On(s, "valve_stuck"))
     c->plugin_overrides[cyl + "fault_valve_stuck_s"] =
-        ExactText(s.Number("faults.valve_stuck.start_s"));
+        ShortestNumber(s.Number("faults.valve_stuck.start_s"));
   if (On(s, "supply_loss")) {
     c->plugin_overrides[cyl + "fault_supply_loss_s"] =
-        ExactText(s.Number("faults.supply_loss.start_s"));
+        ShortestNumber(s.Number("faults.supply_loss.start_s"));
     c->plugin_overrides[cyl + "fault_supply_loss_ramp_s"] =
-        ExactText(s.Number("faults.supply_loss.ramp_s"));
+        ShortestNumber(s.Number("faults.supply_loss.ramp_s"));
   }
 
   const std::string& type = s.Text("controller.type");

@@ -37,7 +37,11 @@ int main(int argc, char** argv) {
       ->take_all();
   render->add_flag("-q,--quiet", quiet, "no final line");
 
-  app.add_subcommand("info", "Versions, registered plugins and their attributes");
+  bool info_json = false;
+  CLI::App* info = app.add_subcommand(
+      "info", "Versions, every scenario key, registered plugins and their attributes");
+  info->add_flag("--json", info_json,
+                 "the whole parameter table (keys, units, defaults, ranges, descriptions)");
 
   ahcsim::RegressOptions regress_options;
   CLI::App* regress = app.add_subcommand(
@@ -74,7 +78,10 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (app.got_subcommand("info")) {
-    ahcsim::PrintInfo(std::cout);
+    if (info_json)
+      std::cout << ahcsim::InfoJson().dump(2) << "\n";
+    else
+      ahcsim::PrintInfo(std::cout);
     return 0;
   }
   if (app.got_subcommand("regress")) return ahcsim::RegressCommand(regress_options);

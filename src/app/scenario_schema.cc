@@ -1,79 +1,16 @@
 #include "app/scenario_schema.h"
 
-#include "app/dob_ancc_plus_keys.h"
 #include "app/fault_config.h"
+#include "config/schema_literals.h"
+#include "hydro/payload_hydro.h"
+#include "plugins/hydraulic/control/controller_kinds.h"
+#include "sensors/sensor_layer.h"
 
 namespace ahcsim {
 
 namespace {
 
-KeySpec Number(std::string key, std::string unit, double def, double min, double max,
-               std::string description, bool min_inclusive = true) {
-  KeySpec k;
-  k.key = std::move(key);
-  k.type = KeyType::kNumber;
-  k.unit = std::move(unit);
-  k.default_number = def;
-  k.min = min;
-  k.max = max;
-  k.min_inclusive = min_inclusive;
-  k.description = std::move(description);
-  return k;
-}
-
-KeySpec Positive(std::string key, std::string unit, double def, double max, std::string desc) {
-  return Number(std::move(key), std::move(unit), def, 0.0, max, std::move(desc), false);
-}
-
-KeySpec Integer(std::string key, double def, double min, double max, std::string description) {
-  KeySpec k = Number(std::move(key), "1", def, min, max, std::move(description));
-  k.type = KeyType::kInteger;
-  return k;
-}
-
-KeySpec Flag(std::string key, bool def, std::string description) {
-  KeySpec k;
-  k.key = std::move(key);
-  k.type = KeyType::kBool;
-  k.default_bool = def;
-  k.description = std::move(description);
-  return k;
-}
-
-KeySpec Choice(std::string key, std::string def, std::vector<std::string> choices,
-               std::string description) {
-  KeySpec k;
-  k.key = std::move(key);
-  k.type = KeyType::kText;
-  k.default_text = std::move(def);
-  k.choices = std::move(choices);
-  k.description = std::move(description);
-  return k;
-}
-
-void AddSensor(ScenarioSchema& s, const std::string& name, const std::string& unit) {
-  const std::string p = "sensors." + name + ".";
-  s.Add(Number(p + "rate_hz", "Hz", 0, 0, 1e6, "sample rate; 0 = every macro step"));
-  s.Add(Number(p + "delay_s", "s", 0, 0, 10, "transport delay"));
-  s.Add(Number(p + "noise_std", unit, 0, 0, 1e9, "white-noise standard deviation"));
-  s.Add(Number(p + "bias", unit, 0, -1e9, 1e9, "constant bias"));
-  s.Add(Number(p + "quantisation", unit, 0, 0, 1e9, "resolution; 0 = none"));
-}
-
-void AddNominal(ScenarioSchema& s) {
-  const std::string p = "controller.nominal.";
-  s.Add(Positive(p + "mass_kg", "kg", 50000, 1e8, "controller's payload mass"));
-  s.Add(Positive(p + "A_i_m2", "m^2", 1.113e-2, 10, "controller's piston area"));
-  s.Add(Positive(p + "A_o_m2", "m^2", 5.6e-3, 10, "controller's annulus area"));
-  s.Add(Positive(p + "stroke_m", "m", 7.0, 100, "controller's stroke"));
-  s.Add(Positive(p + "V_i_dead_m3", "m^3", 1.15e-2, 100, "controller's piston dead volume"));
-  s.Add(Positive(p + "V_o_dead_m3", "m^3", 0.57e-3, 100, "controller's rod dead volume"));
-  s.Add(Positive(p + "beta_Pa", "Pa", 1.4e9, 1e11, "controller's bulk modulus"));
-  s.Add(Number(p + "C_ip_m3_per_s_Pa", "m^3/(s*Pa)", 2.5e-12, 0, 1e-6, "controller's leakage"));
-  s.Add(Positive(p + "P_s_Pa", "Pa", 21e6, 1e9, "controller's supply pressure"));
-  s.Add(Number(p + "P_t_Pa", "Pa", 0, 0, 1e8, "controller's tank pressure"));
-  s.Add(Positive(p + "k_v", "m^3/(s*Pa^0.5)", 7.3e-6, 1, "controller's valve flow gain"));
-}
+using namespace schema_literals;  // NOLINT: the literal keys below
 
 void AddPlant(ScenarioSchema& s, const PluginSpec& spec) {
   for (const auto& a : spec.numeric_attributes) {
@@ -82,12 +19,14 @@ void AddPlant(ScenarioSchema& s, const PluginSpec& spec) {
                        a.min_inclusive);
     k.max_inclusive = a.max_inclusive;
     k.has_default = false;  // the model's <custom> value stands unless the scenario overrides it
+    k.table = spec.name;
     s.Add(std::move(k));
   }
   for (const auto& a : spec.text_attributes) {
     if (a.choices.empty()) continue;  // object bindings belong to the model, not the scenario
     KeySpec k = Choice("plant." + a.key, a.default_value, a.choices, a.description);
     k.has_default = false;
+    k.table = spec.name;
     s.Add(std::move(k));
   }
   KeySpec mass = Positive("plant.payload_mass_kg", "kg", 0, 1e8, "true payload mass");
@@ -122,12 +61,7 @@ void AddCrane(ScenarioSchema& s) {
   s.Add(Number("line.payout_start_s", "s", 0, 0, 1e6, "winch starts"));
   s.Add(Number("line.payout_stop_s", "s", 1e9, 0, 1e9, "winch stops"));
   s.Add(Flag("payload.hydrodynamics", true, "false: the payload is in air (no water loads)"));
-  s.Add(Positive("payload.displaced_volume_m3", "m^3", 6.4, 1e4, "displaced volume"));
-  s.Add(Positive("payload.height_m", "m", 0.4, 100, "height (waterplane area = V/height)"));
-  s.Add(Positive("payload.projected_area_z_m2", "m^2", 16, 1e4, "heave-direction area A_l"));
-  s.Add(Number("payload.drag_coefficient_z", "1", 1.2, 0, 10, "heave drag coefficient C_d"));
-  s.Add(Number("payload.added_mass_coefficient_z", "1", 5.54, 0, 50,
-               "heave added-mass coefficient on ρV (DNV-RP-N103 flat box)"));
+  s.Add(hydro::PayloadHydroParams().Specs("payload."));
   const std::string t = "controller.nominal.tip_offset_";
   s.Add(Number(t + "x_m", "m", -15.0, -500, 500, "crane tip minus MRU, vessel x (bow)"));
   s.Add(Number(t + "y_m", "m", -35.58, -500, 500, "crane tip minus MRU, vessel y (port)"));
@@ -163,55 +97,15 @@ ScenarioSchema BuildScenarioSchema(const PluginSpec& cylinder_spec) {
   s.Add(Number("sea.omega_min_rad_per_s", "rad/s", 0, 0, 100, "ittc: lowest frequency; 0 = auto"));
   s.Add(Number("sea.omega_max_rad_per_s", "rad/s", 0, 0, 100, "ittc: highest frequency; 0 = auto"));
 
-  s.Add(Choice("controller.type", "passive",
-               {"passive", "open_loop", "pid", "dob_ancc", "dob_ancc_plus"}, "controller"));
+  std::vector<std::string> controllers;
+  for (const ControllerKind& kind : ControllerKinds()) controllers.push_back(kind.name);
+  s.Add(Choice("controller.type", "passive", controllers, "controller"));
   s.Add(Number("controller.rate_hz", "Hz", 1000, 1, 1e5,
                "sample rate (zero-order hold); must divide the step rate", false));
-  s.Add(Choice("controller.open_loop.mode", "constant", {"constant", "sine", "table"},
-               "open-loop command shape"));
-  s.Add(Number("controller.open_loop.value", "1", 0, -1, 1, "constant spool command"));
-  s.Add(Number("controller.open_loop.amplitude", "1", 0, 0, 1, "sine amplitude"));
-  s.Add(Number("controller.open_loop.frequency_Hz", "Hz", 0, 0, 1e3, "sine frequency"));
-  s.Add(Number("controller.open_loop.phase_rad", "rad", 0, -1e3, 1e3, "sine phase"));
-  s.Add(Number("controller.open_loop.start_s", "s", 0, 0, 1e6, "sine starts"));
-  s.Add(Number("controller.open_loop.stop_s", "s", 1e9, 0, 1e9, "sine stops (then 0)"));
-  KeySpec table;
-  table.key = "controller.open_loop.table";
-  table.type = KeyType::kNumberTable;
-  table.table_columns = 2;
-  table.has_default = false;
-  table.description = "rows [t_s, x_v], linear in between";
-  s.Add(table);
-  AddNominal(s);
+  s.Add(NominalKeys());
+  for (const ControllerKind& kind : ControllerKinds()) s.Add(kind.keys);
 
-  const std::string d = "controller.dob_ancc.";
-  s.Add(Positive(d + "k11", "1/s", 2, 1e6, "position error gain"));
-  s.Add(Positive(d + "k21", "1/s", 8, 1e6, "velocity error gain"));
-  s.Add(Positive(d + "k13", "1/s", 4, 1e6, "load-pressure error gain"));
-  s.Add(Positive(d + "k12", "1/s", 15, 1e6, "disturbance-observer gain"));
-  s.Add(Positive(d + "eta1", "1", 4e9, 1e15, "adaptation gain for b1"));
-  s.Add(Positive(d + "eta2", "1", 5e9, 1e15, "adaptation gain for b2"));
-  s.Add(Number(d + "b1_initial_N_s_per_m", "N*s/m", 0, 0, 1e9, "initial b1 estimate"));
-  s.Add(Number(d + "b2_initial_kg_per_m", "kg/m", 9840, 0, 1e9, "initial b2 estimate"));
-  s.Add(Flag(d + "observer", true, "disturbance observer on"));
-  s.Add(Flag(d + "adaptation", true, "adaptive laws on"));
-  AddDobAnccPlusKeys(s);
-
-  const std::string p = "controller.pid.";
-  s.Add(Number(p + "Kp_V_per_m", "V/m", 100, 0, 1e6, "proportional gain"));
-  s.Add(Number(p + "Ki_V_per_m_s", "V/(m*s)", 2.5, 0, 1e6, "integral gain"));
-  s.Add(Number(p + "Kd_V_s_per_m", "V*s/m", 15, 0, 1e6, "derivative gain"));
-  s.Add(Positive(p + "k_x_per_V", "1/V", 0.1, 10, "spool per volt, x_v = k_x u"));
-  s.Add(Positive(p + "u_limit_V", "V", 10, 1000, "output limit"));
-
-  AddSensor(s, "mru", "m");
-  s.Add(Number("sensors.mru.rate_noise_std", "m/s", 0, 0, 100, "heave-rate noise σ"));
-  s.Add(Number("sensors.mru.accel_noise_std", "m/s^2", 0, 0, 100, "heave-acceleration noise σ"));
-  s.Add(Number("sensors.mru.angle_noise_std", "rad", 0, 0, 1, "roll and pitch noise σ"));
-  AddSensor(s, "stroke", "m");
-  s.Add(Choice("sensors.stroke.rate_source", "measured", {"measured", "differentiated"},
-               "stroke rate: a velocity sensor, or the backward difference of the stroke"));
-  AddSensor(s, "pressure", "Pa");
+  s.Add(SensorLayerParams().Specs("sensors."));
 
   AddPlant(s, cylinder_spec);
   AddCrane(s);

@@ -113,4 +113,23 @@ HydroForces PayloadHydro::Evaluate(const PayloadKinematics& body, const WaterSta
   return out;
 }
 
+const ParamTable<PayloadHydroConfig>& PayloadHydroParams() {
+  using C = PayloadHydroConfig;
+  static const ParamTable<C> table(
+      "PayloadHydroConfig",
+      {
+          Number("displaced_volume_m3", "m^3", &C::displaced_volume_m3, Positive(1e4),
+                 "displaced volume"),
+          Number("height_m", "m", &C::height_m, Positive(100),
+                 "height (waterplane area = V/height)"),
+          Number("projected_area_z_m2", "m^2", &C::projected_area_z_m2, Positive(1e4),
+                 "heave-direction area A_l"),
+          Number("drag_coefficient_z", "1", &C::drag_coefficient_z, Closed(0, 10),
+                 "heave drag coefficient C_d"),
+          Number("added_mass_coefficient_z", "1", &C::added_mass_coefficient_z, Closed(0, 50),
+                 "heave added-mass coefficient on ρV (DNV-RP-N103 flat box)"),
+      });
+  return table;
+}
+
 }  // namespace ahcsim::hydro

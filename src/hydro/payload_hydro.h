@@ -21,6 +21,8 @@
 // The module holds no integrated state: every call is a pure function of its inputs.
 #pragma once
 
+#include "config/param_table.h"
+
 namespace ahcsim::hydro {
 
 // The local water state the caller evaluates from its wave model (still water: η = 0, u = a = 0).
@@ -59,6 +61,9 @@ struct PayloadHydroConfig {
   AddedMassCoupling added_mass_coupling = AddedMassCoupling::kLaggedAcceleration;
   double max_water_density_kg_per_m3 = 1030.0;  // upper bound of WaterState density (m_a check)
 };
+
+// payload.* (docs/parameters.md): the heave-direction geometry a scenario may set.
+const ParamTable<PayloadHydroConfig>& PayloadHydroParams();
 
 struct HydroForces {
   double force_N[3];               // total: buoyancy + drag + inertia, world frame, at the CoB

@@ -1,5 +1,6 @@
 #include "io/number_format.h"
 
+#include <charconv>
 #include <cstdio>
 
 namespace ahcsim {
@@ -17,6 +18,12 @@ std::string FormatNumber(double v) {
     s = mantissa + "e" + (negative ? "-" : "") + (exponent.empty() ? "0" : exponent);
   }
   return s;
+}
+
+std::string ShortestNumber(double v) {
+  char buf[32];  // the longest shortest form, "-2.2250738585072014e-308", has 24
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace ahcsim

@@ -7,4 +7,8 @@ namespace ahcsim {
 
 std::string FormatNumber(double v);
 
+// The shortest text that parses back to the same double (std::to_chars), e.g.
+// "0.30000000000000004".
+std::string ShortestNumber(double v);
+
 }  // namespace ahcsim

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/number_format.h"
 #include "regress/series.h"
 
 namespace ahcsim::regress {
@@ -106,7 +107,7 @@ std::string FormatExpectedValues(const SuiteSpec& suite, const ExpectedValues& v
       if (std::find(order.begin(), order.end(), metric) == order.end()) order.push_back(metric);
     for (const auto& metric : order) {
       const auto v = it->second.find(metric);
-      if (v != it->second.end()) out += TomlKey(metric) + " = " + ShortestText(v->second) + "\n";
+      if (v != it->second.end()) out += TomlKey(metric) + " = " + ShortestNumber(v->second) + "\n";
     }
   }
   return out;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "io/number_format.h"
 #include "regress/suite.h"
 
 namespace ahcsim::regress {
@@ -156,12 +157,6 @@ SeriesTable DecimateForGolden(const SeriesTable& run, const std::vector<std::str
   return g;
 }
 
-std::string ShortestText(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 std::string FormatGoldenCsv(const SeriesTable& table) {
   std::string out;
   for (const auto& c : table.comments) out += "# " + c + "\n";
@@ -170,7 +165,7 @@ std::string FormatGoldenCsv(const SeriesTable& table) {
   out += "\n";
   char buf[64];
   for (std::size_t k = 0; k < table.time_s.size(); ++k) {
-    out += ShortestText(table.time_s[k]);
+    out += ShortestNumber(table.time_s[k]);
     for (const auto& column : table.values) {
       const auto r = std::to_chars(buf, buf + sizeof buf, column[k], std::chars_format::general,
                                    kGoldenDigits);

@@ -39,7 +39,4 @@ SeriesTable DecimateForGolden(const SeriesTable& run, const std::vector<std::str
 // significant digits).
 std::string FormatGoldenCsv(const SeriesTable& table);
 
-// Shortest round-trip text of v ("0.1", "21092264.27931528").
-std::string ShortestText(double v);
-
 }  // namespace ahcsim::regress

@@ -27,32 +27,6 @@ namespace {
 
 // Doubles hold integers exactly up to 2^53; larger integer keys would silently round.
 constexpr double kMaxExactInteger = 9007199254740992.0;
-// Bounds at or beyond this magnitude are shown as unbounded.
-constexpr double kUnbounded = 1e300;
-
-std::string RangeText(const KeySpec& spec) {
-  std::string text;
-  if (spec.min <= -kUnbounded) {
-    text = "(-inf";
-  } else {
-    text = spec.min_inclusive ? "[" : "(";
-    text += FormatNumber(spec.min);
-  }
-  text += ", ";
-  if (spec.max >= kUnbounded) {
-    text += "inf)";
-  } else {
-    text += FormatNumber(spec.max);
-    text += spec.max_inclusive ? "]" : ")";
-  }
-  return text;
-}
-
-bool InRange(const KeySpec& spec, double v) {
-  const bool above_min = spec.min_inclusive ? v >= spec.min : v > spec.min;
-  const bool below_max = spec.max_inclusive ? v <= spec.max : v < spec.max;
-  return above_min && below_max;
-}
 
 std::string JoinChoices(const std::vector<std::string>& choices) {
   std::string list;
@@ -108,19 +82,6 @@ std::string ReadNumber(const toml::node& node, double* out) {
     return {};
   }
   return "expected a number, got " + TypeName(node.type());
-}
-
-// Checks finiteness, integrality (kInteger) and range; empty return when the value is valid.
-std::string CheckNumber(const KeySpec& spec, double v) {
-  const bool integer = spec.type == KeyType::kInteger;
-  const std::string valid =
-      " (valid: " + std::string(integer ? "an integer in " : "") + RangeText(spec) + ")";
-  if (!std::isfinite(v)) return FormatNumber(v) + " is not a finite number" + valid;
-  if (integer && std::trunc(v) != v) return FormatNumber(v) + " is not an integer" + valid;
-  if (integer && std::fabs(v) > kMaxExactInteger)
-    return FormatNumber(v) + " is too large for an exact integer" + valid;
-  if (!InRange(spec, v)) return FormatNumber(v) + " is out of range " + RangeText(spec);
-  return {};
 }
 
 std::string ConvertTable(const KeySpec& spec, const toml::node& node, TableValue* out) {

@@ -9,6 +9,8 @@
 #include <variant>
 #include <vector>
 
+#include "config/param_table.h"
+
 namespace ahcsim {
 
 // Thrown for bad scenario input; what() is the one-line message the CLI prints.
@@ -17,33 +19,15 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class KeyType { kNumber, kInteger, kBool, kText, kNumberTable };
-
-// One allowed key. Numbers carry a range with open/closed ends; text may carry choices.
-// kNumberTable is an array of equal-length number arrays, e.g. [[0, 0], [1, 0.1]].
-struct KeySpec {
-  std::string key;  // dotted, e.g. "run.duration_s"
-  KeyType type = KeyType::kNumber;
-  std::string unit;
-  std::string description;
-  double default_number = 0.0;
-  bool default_bool = false;
-  std::string default_text;
-  double min = -1e300, max = 1e300;
-  bool min_inclusive = true, max_inclusive = true;
-  std::vector<std::string> choices;
-  int table_columns = 2;
-  bool has_default = true;  // false: the key is optional and absent unless given
-};
-
-using TableValue = std::vector<std::vector<double>>;
-using ScenarioValue = std::variant<double, bool, std::string, TableValue>;
-
 class ScenarioSchema {
  public:
   void Add(KeySpec spec);
   const KeySpec* Find(const std::string& key) const;
   const std::vector<KeySpec>& keys() const { return keys_; }
+  // Adds every key of a parameter table (ParamTable::Specs).
+  void Add(const std::vector<KeySpec>& specs) {
+    for (const KeySpec& spec : specs) Add(spec);
+  }
 
  private:
   std::vector<KeySpec> keys_;
@@ -61,7 +45,7 @@ class Scenario {
   bool Has(const std::string& key) const { return values_.count(key) > 0; }
   // Keys the file or --set gave explicitly (not defaults).
   const std::vector<std::string>& explicit_keys() const { return explicit_keys_; }
-  const std::map<std::string, ScenarioValue>& values() const { return values_; }
+  const ScenarioValues& values() const { return values_; }
 
   // Internal construction; use LoadScenario.
   Scenario(std::string source_file, std::string name, std::map<std::string, ScenarioValue> values,

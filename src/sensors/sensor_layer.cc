@@ -284,4 +284,47 @@ Measurements SensorLayer::Measure(std::int64_t step, const PlantTruth& truth,
       m, state.subspan(static_cast<std::size_t>(faults_offset_), SensorFaults::kStateSize));
 }
 
+const ParamTable<SensorImpairment>& SensorImpairmentParams() {
+  using C = SensorImpairment;
+  static const ParamTable<C> table(
+      "SensorImpairment",
+      {
+          Number("rate_hz", "Hz", &C::rate_hz, Closed(0, 1e6), "sample rate; 0 = every macro step"),
+          Number("delay_s", "s", &C::delay_s, Closed(0, 10), "transport delay"),
+          Number("noise_std", "{unit}", &C::noise_std, Closed(0, 1e9),
+                 "white-noise standard deviation"),
+          Number("bias", "{unit}", &C::bias, Closed(-1e9, 1e9), "constant bias"),
+          Number("quantisation", "{unit}", &C::quantisation, Closed(0, 1e9),
+                 "resolution; 0 = none"),
+      });
+  return table;
+}
+
+const ParamTable<SensorLayerConfig>& SensorLayerParams() {
+  using C = SensorLayerConfig;
+  using T = ParamTable<C>;
+  static const T table(
+      "SensorLayerConfig",
+      Fields<C>({
+          T::Nested("mru.", &C::mru, SensorImpairmentParams(), "m"),
+          {
+              Number("mru.rate_noise_std", "m/s", &C::mru_rate_noise_std_m_per_s, Closed(0, 100),
+                     "heave-rate noise σ"),
+              Number("mru.accel_noise_std", "m/s^2", &C::mru_accel_noise_std_m_per_s2,
+                     Closed(0, 100), "heave-acceleration noise σ"),
+              Number("mru.angle_noise_std", "rad", &C::mru_angle_noise_std_rad, Closed(0, 1),
+                     "roll and pitch noise σ"),
+          },
+          T::Nested("stroke.", &C::stroke, SensorImpairmentParams(), "m"),
+          {
+              Choice("stroke.rate_source", &C::stroke_rate_source,
+                     {{"measured", StrokeRateSource::kMeasured},
+                      {"differentiated", StrokeRateSource::kDifferentiated}},
+                     "stroke rate: a velocity sensor, or the backward difference of the stroke"),
+          },
+          T::Nested("pressure.", &C::pressure, SensorImpairmentParams(), "Pa"),
+      }));
+  return table;
+}
+
 }  // namespace ahcsim

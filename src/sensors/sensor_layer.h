@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <span>
 
+#include "config/param_table.h"
 #include "sensors/measurements.h"
 #include "sensors/sensor_faults.h"
 
@@ -56,6 +57,10 @@ struct SensorLayerConfig {
   std::uint64_t seed = 0;
   SensorFaultConfig faults;  // applied to the output, after every impairment (faults.*)
 };
+
+// sensors.* (docs/parameters.md). The seed and the faults come from seed and faults.*.
+const ParamTable<SensorImpairment>& SensorImpairmentParams();
+const ParamTable<SensorLayerConfig>& SensorLayerParams();
 
 class SensorLayer {
  public:

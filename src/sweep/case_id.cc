@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <variant>
 
+#include "io/number_format.h"
 #include "sweep/sweep_text.h"
 
 namespace ahcsim {
@@ -18,13 +19,13 @@ char FileSafe(char c) {
 }
 
 std::string ValueText(const ScenarioValue& v) {
-  if (const auto* d = std::get_if<double>(&v)) return ExactNumber(*d);
+  if (const auto* d = std::get_if<double>(&v)) return ShortestNumber(*d);
   if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (const auto* s = std::get_if<std::string>(&v)) return TomlQuoted(*s);
   std::string text = "[";
   for (const auto& row : std::get<TableValue>(v)) {
     text += "[";
-    for (const double x : row) text += ExactNumber(x) + ",";
+    for (const double x : row) text += ShortestNumber(x) + ",";
     text += "],";
   }
   return text + "]";

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "io/number_format.h"
 #include "sweep/sweep_text.h"
 
 namespace ahcsim {
@@ -100,7 +101,7 @@ ResultsRow MakeResultsRow(const Manifest& m, const ManifestCase& c, const CaseRe
   ResultsRow row;
   const auto number = [&row](const std::string& column, std::optional<double> v) {
     if (v) row.numbers[column] = *v;
-    row.cells.push_back(v ? ExactNumber(*v) : "");
+    row.cells.push_back(v ? ShortestNumber(*v) : "");
   };
   row.cells.push_back(std::to_string(c.index));
   row.cells.push_back(c.id);

@@ -11,6 +11,7 @@
 #include <set>
 #include <system_error>
 
+#include "io/number_format.h"
 #include "sweep/case_id.h"
 #include "sweep/operability.h"
 #include "sweep/results_table.h"
@@ -75,7 +76,7 @@ std::vector<Leaf> Leaves(const toml::table& table) {
 // The node as a TOML value; empty for dates and times, which no scenario key takes.
 std::string TomlText(const toml::node& n) {
   if (const auto* i = n.as_integer()) return std::to_string(i->get());
-  if (const auto* f = n.as_floating_point()) return ExactNumber(f->get());
+  if (const auto* f = n.as_floating_point()) return ShortestNumber(f->get());
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
   if (const auto* s = n.as_string()) return TomlQuoted(s->get());
   if (const auto* a = n.as_array()) {

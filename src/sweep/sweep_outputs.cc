@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "io/number_format.h"
 #include "sweep/results_table.h"
 #include "sweep/sweep_text.h"
 
@@ -19,7 +20,7 @@ std::vector<Criterion> ParsedCriteria(const Manifest& m) {
 }
 
 std::string Optional(const std::optional<double>& v) {
-  return v ? ExactNumber(*v) : "";
+  return v ? ShortestNumber(*v) : "";
 }
 
 }  // namespace
@@ -99,9 +100,10 @@ std::string OperabilityCsv(const OperabilityReport& r) {
     for (std::size_t i = 0; i < t.Hs_m.size(); ++i)
       for (std::size_t j = 0; j < t.period_s.size(); ++j) {
         const OperabilityCell& c = t.At(i, j);
-        out += CsvField(t.label) + "," + ExactNumber(t.Hs_m[i]) + "," + ExactNumber(t.period_s[j]) +
-               "," + ExactNumber(t.Tz_s[j]) + "," + std::to_string(c.cases) + "," +
-               std::to_string(c.failed) + "," + std::to_string(c.operable) + "," +
+        out += CsvField(t.label) + "," + ShortestNumber(t.Hs_m[i]) + "," +
+               ShortestNumber(t.period_s[j]) + "," + ShortestNumber(t.Tz_s[j]) + "," +
+               std::to_string(c.cases) + "," + std::to_string(c.failed) + "," +
+               std::to_string(c.operable) + "," +
                (c.cases == 0   ? ""
                 : c.Operable() ? "true"
                                : "false") +

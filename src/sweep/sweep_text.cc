@@ -1,15 +1,10 @@
 #include "sweep/sweep_text.h"
 
-#include <charconv>
 #include <cstdio>
 
-namespace ahcsim {
+#include "io/number_format.h"
 
-std::string ExactNumber(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+namespace ahcsim {
 
 std::string TomlQuoted(std::string_view text) {
   std::string out = "\"";

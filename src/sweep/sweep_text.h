@@ -1,4 +1,5 @@
-// Text forms shared by the sweep files: exact numbers, TOML values and CSV fields.
+// Text forms shared by the sweep files: TOML values and CSV fields (exact numbers:
+// ShortestNumber in io/number_format.h).
 #pragma once
 
 #include <cstdint>
@@ -6,9 +7,6 @@
 #include <string_view>
 
 namespace ahcsim {
-
-// Shortest text that parses back to the same double (std::to_chars): "2", "0.1", "1e+300".
-std::string ExactNumber(double v);
 
 // A TOML basic string literal: quoted, with \", \\ and control characters escaped.
 std::string TomlQuoted(std::string_view text);

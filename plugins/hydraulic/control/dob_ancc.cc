@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/config_checks.h"
+
 namespace ahcsim {
 namespace {
 
@@ -44,56 +46,28 @@ constexpr double kLyapunovTime2_s2 = 1.0;
 // at the spool limit either way.
 constexpr double kMinOrificeDropFraction = 0.01;
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-void Require(bool ok, const std::string& field, const std::string& rule, double value) {
-  if (!ok) {
-    throw std::invalid_argument("dob_ancc: " + field + " = " + Num(value) + " is invalid: " + rule);
-  }
-}
-
-void RequirePositive(const std::string& field, double value) {
-  Require(std::isfinite(value) && value > 0.0, field, "must be finite and > 0", value);
-}
+const ValueChecker kCheck("dob_ancc: ", " is invalid: ");
 
 void Validate(const DobAnccConfig& c) {
   const NominalModel& n = c.nominal;
-  RequirePositive("nominal.mass_kg", n.mass_kg);
-  RequirePositive("nominal.A_i_m2", n.A_i_m2);
-  RequirePositive("nominal.A_o_m2", n.A_o_m2);
-  Require(n.A_o_m2 < n.A_i_m2, "nominal.A_o_m2", "must be < nominal.A_i_m2 = " + Num(n.A_i_m2),
-          n.A_o_m2);
-  RequirePositive("nominal.stroke_m", n.stroke_m);
-  RequirePositive("nominal.V_i_dead_m3", n.V_i_dead_m3);
-  RequirePositive("nominal.V_o_dead_m3", n.V_o_dead_m3);
-  RequirePositive("nominal.beta_Pa", n.beta_Pa);
-  Require(std::isfinite(n.C_ip_m3_per_s_Pa) && n.C_ip_m3_per_s_Pa >= 0.0,
-          "nominal.C_ip_m3_per_s_Pa", "must be finite and >= 0", n.C_ip_m3_per_s_Pa);
-  Require(std::isfinite(n.P_t_Pa) && n.P_t_Pa >= 0.0, "nominal.P_t_Pa", "must be finite and >= 0",
-          n.P_t_Pa);
-  Require(std::isfinite(n.P_s_Pa) && n.P_s_Pa > n.P_t_Pa, "nominal.P_s_Pa",
-          "must be finite and > nominal.P_t_Pa = " + Num(n.P_t_Pa), n.P_s_Pa);
-  RequirePositive("nominal.k_v", n.k_v);
-  RequirePositive("k11", c.k11);
-  RequirePositive("k21", c.k21);
-  RequirePositive("k13", c.k13);
-  RequirePositive("k12", c.k12);
-  RequirePositive("eta1", c.eta1);
-  RequirePositive("eta2", c.eta2);
-  RequirePositive("b1_max_N_s_per_m", c.b1_max_N_s_per_m);
-  RequirePositive("b2_max_kg_per_m", c.b2_max_kg_per_m);
-  Require(std::isfinite(c.b1_initial_N_s_per_m) && c.b1_initial_N_s_per_m >= 0.0 &&
-              c.b1_initial_N_s_per_m <= c.b1_max_N_s_per_m,
-          "b1_initial_N_s_per_m", "must lie in [0, b1_max_N_s_per_m]", c.b1_initial_N_s_per_m);
-  Require(std::isfinite(c.b2_initial_kg_per_m) && c.b2_initial_kg_per_m >= 0.0 &&
-              c.b2_initial_kg_per_m <= c.b2_max_kg_per_m,
-          "b2_initial_kg_per_m", "must lie in [0, b2_max_kg_per_m]", c.b2_initial_kg_per_m);
-  Require(std::isfinite(c.spool_limit) && c.spool_limit > 0.0 && c.spool_limit <= 1.0,
-          "spool_limit", "must lie in (0, 1]", c.spool_limit);
+  CheckNominalModel(n, kCheck);
+  kCheck.Positive("k11", c.k11);
+  kCheck.Positive("k21", c.k21);
+  kCheck.Positive("k13", c.k13);
+  kCheck.Positive("k12", c.k12);
+  kCheck.Positive("eta1", c.eta1);
+  kCheck.Positive("eta2", c.eta2);
+  kCheck.Positive("b1_max_N_s_per_m", c.b1_max_N_s_per_m);
+  kCheck.Positive("b2_max_kg_per_m", c.b2_max_kg_per_m);
+  kCheck.Require(std::isfinite(c.b1_initial_N_s_per_m) && c.b1_initial_N_s_per_m >= 0.0 &&
+                     c.b1_initial_N_s_per_m <= c.b1_max_N_s_per_m,
+                 "b1_initial_N_s_per_m", "must lie in [0, b1_max_N_s_per_m]",
+                 c.b1_initial_N_s_per_m);
+  kCheck.Require(std::isfinite(c.b2_initial_kg_per_m) && c.b2_initial_kg_per_m >= 0.0 &&
+                     c.b2_initial_kg_per_m <= c.b2_max_kg_per_m,
+                 "b2_initial_kg_per_m", "must lie in [0, b2_max_kg_per_m]", c.b2_initial_kg_per_m);
+  kCheck.Require(std::isfinite(c.spool_limit) && c.spool_limit > 0.0 && c.spool_limit <= 1.0,
+                 "spool_limit", "must lie in (0, 1]", c.spool_limit);
 }
 
 // √max(Δ, min_drop_Pa): an orifice root of eq. (9) on the flow-gain side, floored (> 0).
@@ -252,6 +226,27 @@ class DobAncc final : public Controller {
 std::unique_ptr<Controller> MakeDobAncc(const DobAnccConfig& config) {
   Validate(config);
   return std::make_unique<DobAncc>(config);
+}
+
+const ParamTable<DobAnccConfig>& DobAnccParams() {
+  using C = DobAnccConfig;
+  static const ParamTable<C> table(
+      "DobAnccConfig",
+      {
+          Number("k11", "1/s", &C::k11, Positive(1e6), "position error gain"),
+          Number("k21", "1/s", &C::k21, Positive(1e6), "velocity error gain"),
+          Number("k13", "1/s", &C::k13, Positive(1e6), "load-pressure error gain"),
+          Number("k12", "1/s", &C::k12, Positive(1e6), "disturbance-observer gain"),
+          Number("eta1", "1", &C::eta1, Positive(1e15), "adaptation gain for b1"),
+          Number("eta2", "1", &C::eta2, Positive(1e15), "adaptation gain for b2"),
+          Number("b1_initial_N_s_per_m", "N*s/m", &C::b1_initial_N_s_per_m, Closed(0, 1e9),
+                 "initial b1 estimate"),
+          Number("b2_initial_kg_per_m", "kg/m", &C::b2_initial_kg_per_m, Closed(0, 1e9),
+                 "initial b2 estimate"),
+          Flag("observer", &C::observer_enabled, "disturbance observer on"),
+          Flag("adaptation", &C::adaptation_enabled, "adaptive laws on"),
+      });
+  return table;
 }
 
 }  // namespace ahcsim

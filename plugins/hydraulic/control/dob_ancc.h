@@ -11,6 +11,7 @@
 
 #include <memory>
 
+#include "config/param_table.h"
 #include "control/controller.h"
 #include "plugins/hydraulic/control/nominal_model.h"
 
@@ -42,6 +43,9 @@ struct DobAnccConfig {
   bool adaptation_enabled = true;
   double spool_limit = 1.0;  // |x_v| <= spool_limit <= 1
 };
+
+// controller.dob_ancc.* (docs/parameters.md); the nominal model is NominalModelParams().
+const ParamTable<DobAnccConfig>& DobAnccParams();
 
 // Throws std::invalid_argument naming the offending field (e.g. "nominal.A_o_m2") when the
 // configuration is invalid.

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/config_checks.h"
 #include "plugins/hydraulic/control/cylinder_observer.h"
 #include "plugins/hydraulic/control/spool_compensator.h"
 #include "plugins/hydraulic/friction.h"
@@ -45,61 +46,30 @@ constexpr std::array<const char*, 12> kDiagnosticNames = {"x_d_m",
                                                           "omega2_rad_per_s",
                                                           "x_v"};
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-void Require(bool ok, const std::string& field, const std::string& rule, double value) {
-  if (!ok)
-    throw std::invalid_argument("dob_ancc_plus: " + field + " = " + Num(value) +
-                                " is invalid: " + rule);
-}
-
-void RequirePositive(const std::string& field, double value) {
-  Require(std::isfinite(value) && value > 0.0, field, "must be finite and > 0", value);
-}
-
-void RequireNonNegative(const std::string& field, double value) {
-  Require(std::isfinite(value) && value >= 0.0, field, "must be finite and >= 0", value);
-}
+const ValueChecker kCheck("dob_ancc_plus: ", " is invalid: ");
 
 void Validate(const DobAnccPlusConfig& c) {
   const NominalModel& n = c.nominal;
-  RequirePositive("nominal.mass_kg", n.mass_kg);
-  RequirePositive("nominal.A_i_m2", n.A_i_m2);
-  RequirePositive("nominal.A_o_m2", n.A_o_m2);
-  Require(n.A_o_m2 < n.A_i_m2, "nominal.A_o_m2", "must be < nominal.A_i_m2 = " + Num(n.A_i_m2),
-          n.A_o_m2);
-  RequirePositive("nominal.stroke_m", n.stroke_m);
-  RequirePositive("nominal.V_i_dead_m3", n.V_i_dead_m3);
-  RequirePositive("nominal.V_o_dead_m3", n.V_o_dead_m3);
-  RequirePositive("nominal.beta_Pa", n.beta_Pa);
-  RequireNonNegative("nominal.C_ip_m3_per_s_Pa", n.C_ip_m3_per_s_Pa);
-  RequireNonNegative("nominal.P_t_Pa", n.P_t_Pa);
-  Require(std::isfinite(n.P_s_Pa) && n.P_s_Pa > n.P_t_Pa, "nominal.P_s_Pa",
-          "must be finite and > nominal.P_t_Pa = " + Num(n.P_t_Pa), n.P_s_Pa);
-  RequirePositive("nominal.k_v", n.k_v);
+  CheckNominalModel(n, kCheck);
   const NominalLoads& l = c.loads;
-  RequireNonNegative("nominal.b1_N_s_per_m", l.b1_N_s_per_m);
-  RequireNonNegative("nominal.F_c_N", l.F_c_N);
-  RequireNonNegative("nominal.F_s_N", l.F_s_N);
-  RequirePositive("nominal.v_s_m_per_s", l.v_s_m_per_s);
-  RequirePositive("nominal.v_eps_m_per_s", l.v_eps_m_per_s);
-  RequireNonNegative("nominal.b2_kg_per_m", l.b2_kg_per_m);
-  RequirePositive("nominal.spool_natural_frequency_Hz", l.spool_natural_frequency_Hz);
-  RequirePositive("nominal.spool_damping_ratio", l.spool_damping_ratio);
-  RequirePositive("k11", c.k11);
-  RequirePositive("k21", c.k21);
-  RequirePositive("k13", c.k13);
-  RequirePositive("observer_bandwidth_rad_per_s", c.observer_bandwidth_rad_per_s);
-  Require(c.spool_pole >= 0.0 && c.spool_pole < 1.0, "spool_pole", "must lie in [0, 1)",
-          c.spool_pole);
-  Require(std::isfinite(c.actuation_lead_s) && c.actuation_lead_s <= 1.0, "actuation_lead_s",
-          "must be finite and <= 1 s (< 0: automatic)", c.actuation_lead_s);
-  Require(std::isfinite(c.spool_limit) && c.spool_limit > 0.0 && c.spool_limit <= 1.0,
-          "spool_limit", "must lie in (0, 1]", c.spool_limit);
+  kCheck.NonNegative("nominal.b1_N_s_per_m", l.b1_N_s_per_m);
+  kCheck.NonNegative("nominal.F_c_N", l.F_c_N);
+  kCheck.NonNegative("nominal.F_s_N", l.F_s_N);
+  kCheck.Positive("nominal.v_s_m_per_s", l.v_s_m_per_s);
+  kCheck.Positive("nominal.v_eps_m_per_s", l.v_eps_m_per_s);
+  kCheck.NonNegative("nominal.b2_kg_per_m", l.b2_kg_per_m);
+  kCheck.Positive("nominal.spool_natural_frequency_Hz", l.spool_natural_frequency_Hz);
+  kCheck.Positive("nominal.spool_damping_ratio", l.spool_damping_ratio);
+  kCheck.Positive("k11", c.k11);
+  kCheck.Positive("k21", c.k21);
+  kCheck.Positive("k13", c.k13);
+  kCheck.Positive("observer_bandwidth_rad_per_s", c.observer_bandwidth_rad_per_s);
+  kCheck.Require(c.spool_pole >= 0.0 && c.spool_pole < 1.0, "spool_pole", "must lie in [0, 1)",
+                 c.spool_pole);
+  kCheck.Require(std::isfinite(c.actuation_lead_s) && c.actuation_lead_s <= 1.0, "actuation_lead_s",
+                 "must be finite and <= 1 s (< 0: automatic)", c.actuation_lead_s);
+  kCheck.Require(std::isfinite(c.spool_limit) && c.spool_limit > 0.0 && c.spool_limit <= 1.0,
+                 "spool_limit", "must lie in (0, 1]", c.spool_limit);
 }
 
 double FlooredRoot(double drop_Pa, double min_drop_Pa) {
@@ -291,6 +261,57 @@ class DobAnccPlus final : public Controller {
 std::unique_ptr<Controller> MakeDobAnccPlus(const DobAnccPlusConfig& config) {
   Validate(config);
   return std::make_unique<DobAnccPlus>(config);
+}
+
+const ParamTable<NominalLoads>& NominalLoadsParams() {
+  using C = NominalLoads;
+  static const ParamTable<C> table(
+      "NominalLoads",
+      {
+          Number("b1_N_s_per_m", "N*s/m", &C::b1_N_s_per_m, Closed(0, 1e9),
+                 "controller's viscous friction"),
+          Number("F_c_N", "N", &C::F_c_N, Closed(0, 1e8), "controller's Coulomb friction"),
+          Number("F_s_N", "N", &C::F_s_N, Closed(0, 1e8), "controller's static friction"),
+          Number("v_s_m_per_s", "m/s", &C::v_s_m_per_s, Positive(10),
+                 "controller's Stribeck velocity"),
+          Number("v_eps_m_per_s", "m/s", &C::v_eps_m_per_s, Positive(1),
+                 "controller's friction tanh width (wider than the plant's: noise)"),
+          Number("b2_kg_per_m", "kg/m", &C::b2_kg_per_m, Closed(0, 1e9),
+                 "controller's quadratic drag"),
+          Choice("spool_dynamics", &C::spool_dynamics, {{"none", false}, {"second_order", true}},
+                 "controller's valve: ideal, or a second-order spool"),
+          Number("spool_natural_frequency_Hz", "Hz", &C::spool_natural_frequency_Hz, Positive(1e4),
+                 "controller's spool bandwidth (datasheet)"),
+          Number("spool_damping_ratio", "1", &C::spool_damping_ratio, Positive(10),
+                 "controller's spool damping"),
+      });
+  return table;
+}
+
+const ParamTable<DobAnccPlusConfig>& DobAnccPlusParams() {
+  using C = DobAnccPlusConfig;
+  static const ParamTable<C> table(
+      "DobAnccPlusConfig",
+      Fields<C>({
+          {
+              Number("k11", "1/s", &C::k11, Positive(1e6), "position error gain"),
+              Number("k21", "1/s", &C::k21, Positive(1e6), "velocity error gain"),
+              Number("k13", "1/s", &C::k13, Positive(1e6), "load-pressure error gain"),
+              Number("observer_bandwidth_rad_per_s", "rad/s", &C::observer_bandwidth_rad_per_s,
+                     Positive(1e4), "extended-state observer bandwidth"),
+              Flag("prediction", &C::predictor_enabled,
+                   "heave prediction over the MRU latency and the actuation lag; false: raw MRU "
+                   "signals"),
+              Flag("spool_compensation", &C::spool_compensation,
+                   "spool step (command-filtered backstepping)"),
+              Number("spool_pole", "1", &C::spool_pole, Closed(0, 0.99),
+                     "spool step: reference-model pole p"),
+              Number("actuation_lead_s", "s", &C::actuation_lead_s, Closed(-1, 1),
+                     "prediction lead over the actuation lag; < 0: 2 zeta/omega_v + T/2"),
+          },
+          ParamTable<C>::Nested("predictor.", &C::predictor, HeavePredictorParams()),
+      }));
+  return table;
 }
 
 }  // namespace ahcsim

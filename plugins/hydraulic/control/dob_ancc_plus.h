@@ -18,6 +18,7 @@
 
 #include <memory>
 
+#include "config/param_table.h"
 #include "control/controller.h"
 #include "plugins/hydraulic/control/heave_predictor.h"
 #include "plugins/hydraulic/control/nominal_model.h"
@@ -61,6 +62,11 @@ struct DobAnccPlusConfig {
   double actuation_lead_s = -1.0;
   double spool_limit = 1.0;
 };
+
+// controller.nominal.* beyond NominalModelParams(), and controller.dob_ancc_plus.* with its
+// predictor.* (docs/parameters.md).
+const ParamTable<NominalLoads>& NominalLoadsParams();
+const ParamTable<DobAnccPlusConfig>& DobAnccPlusParams();
 
 // Throws std::invalid_argument naming the field (e.g. "nominal.mass_kg", "predictor.modes").
 std::unique_ptr<Controller> MakeDobAnccPlus(const DobAnccPlusConfig& config);

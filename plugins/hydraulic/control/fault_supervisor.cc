@@ -709,4 +709,31 @@ std::unique_ptr<Controller> MakeFaultSupervisor(std::shared_ptr<const Controller
   return std::make_unique<FaultSupervisor>(std::move(inner), config);
 }
 
+const ParamTable<FaultSupervisorConfig>& FaultSupervisorParams() {
+  using C = FaultSupervisorConfig;
+  static const ParamTable<C> table(
+      "FaultSupervisorConfig",
+      {
+          Number("ramp_s", "s", &C::ramp_s, Closed(0, 100),
+                 "MRU faults: spool ramp to closed before the blocking valves close"),
+          Number("stale_window_s", "s", &C::stale_window_s, OpenMin(0, 100),
+                 "a signal unchanged this long while it should move is stale"),
+          Number("pressure_stale_window_s", "s", &C::pressure_stale_window_s, OpenMin(0, 100),
+                 "a chamber pressure unchanged this long while the stroke moves is stale"),
+          Number("heave_residual_m", "m", &C::heave_residual_m, OpenMin(0, 100),
+                 "MRU heave against its integrated heave rate"),
+          Number("stroke_residual_m", "m", &C::stroke_residual_m, OpenMin(0, 100),
+                 "stroke against its integrated stroke rate"),
+          Number("flow_residual_m_per_s", "m/s", &C::flow_residual_m_per_s, OpenMin(0, 100),
+                 "stroke rate against the valve model's rate, both chambers"),
+          Number("pressure_min_Pa", "Pa", &C::pressure_min_Pa, Closed(-1e9, 1e9),
+                 "a transducer reading below this is broken"),
+          Number("pressure_max_Pa", "Pa", &C::pressure_max_Pa, Closed(-1e9, 1e9),
+                 "a transducer reading above this is broken"),
+          Number("supply_collapse_Pa", "Pa", &C::supply_collapse_Pa, OpenMin(0, 1e9),
+                 "both chambers below this with the spool open: supply lost"),
+      });
+  return table;
+}
+
 }  // namespace ahcsim

@@ -17,6 +17,7 @@
 
 #include <memory>
 
+#include "config/param_table.h"
 #include "control/controller.h"
 #include "plugins/hydraulic/control/nominal_model.h"
 
@@ -92,6 +93,9 @@ struct FaultSupervisorConfig {
   double supply_collapse_s = 0.1;
   double supply_collapse_min_spool = 0.05;
 };
+
+// controller.supervisor.* (docs/parameters.md): the thresholds a scenario may set.
+const ParamTable<FaultSupervisorConfig>& FaultSupervisorParams();
 
 // Throws std::invalid_argument "<field> = <value>: must be ..." for an invalid configuration.
 std::unique_ptr<Controller> MakeFaultSupervisor(std::shared_ptr<const Controller> inner,

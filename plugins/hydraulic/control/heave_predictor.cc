@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/config_checks.h"
+
 namespace ahcsim {
 namespace {
 
@@ -41,53 +43,46 @@ constexpr double kInitialRateVar_m2_per_s2 = 25.0;
 constexpr double kRlsInitialP = 1e3;
 constexpr double kRlsMaxP = 1e6;
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-void Require(bool ok, const std::string& field, const std::string& rule, double value) {
-  if (!ok) throw std::invalid_argument("predictor." + field + " = " + Num(value) + ": " + rule);
-}
-
-void RequireNonNegative(const std::string& field, double v) {
-  Require(std::isfinite(v) && v >= 0.0, field, "must be finite and >= 0", v);
-}
+const ValueChecker kCheck("predictor.", ": ");
 
 void Validate(const HeavePredictorConfig& c) {
-  Require(c.modes >= 1 && c.modes <= kMaxModes, "modes", "must be 1 or 2", c.modes);
-  Require(std::isfinite(c.omega_min_rad_per_s) && c.omega_min_rad_per_s > 0.0,
-          "omega_min_rad_per_s", "must be finite and > 0", c.omega_min_rad_per_s);
-  Require(std::isfinite(c.omega_max_rad_per_s) && c.omega_max_rad_per_s > c.omega_min_rad_per_s,
-          "omega_max_rad_per_s", "must be finite and > omega_min_rad_per_s", c.omega_max_rad_per_s);
+  kCheck.Require(c.modes >= 1 && c.modes <= kMaxModes, "modes", "must be 1 or 2", c.modes);
+  kCheck.Require(std::isfinite(c.omega_min_rad_per_s) && c.omega_min_rad_per_s > 0.0,
+                 "omega_min_rad_per_s", "must be finite and > 0", c.omega_min_rad_per_s);
+  kCheck.Require(
+      std::isfinite(c.omega_max_rad_per_s) && c.omega_max_rad_per_s > c.omega_min_rad_per_s,
+      "omega_max_rad_per_s", "must be finite and > omega_min_rad_per_s", c.omega_max_rad_per_s);
   for (int i = 0; i < c.modes; ++i) {
     const double w = c.initial_omega_rad_per_s[static_cast<std::size_t>(i)];
-    Require(w >= c.omega_min_rad_per_s && w <= c.omega_max_rad_per_s,
-            "initial_omega_rad_per_s[" + std::to_string(i) + "]",
-            "must lie in [omega_min_rad_per_s, omega_max_rad_per_s]", w);
+    kCheck.Require(w >= c.omega_min_rad_per_s && w <= c.omega_max_rad_per_s,
+                   "initial_omega_rad_per_s[" + std::to_string(i) + "]",
+                   "must lie in [omega_min_rad_per_s, omega_max_rad_per_s]", w);
   }
-  Require(std::isfinite(c.mru_delay_s) && c.mru_delay_s >= 0.0 && c.mru_delay_s <= 1.0,
-          "mru_delay_s", "must lie in [0, 1] s", c.mru_delay_s);
-  Require(std::isfinite(c.heave_noise_std_m) && c.heave_noise_std_m > 0.0, "heave_noise_std_m",
-          "must be finite and > 0 (the filter divides by it)", c.heave_noise_std_m);
-  Require(std::isfinite(c.rate_noise_std_m_per_s) && c.rate_noise_std_m_per_s > 0.0,
-          "rate_noise_std_m_per_s", "must be finite and > 0", c.rate_noise_std_m_per_s);
-  RequireNonNegative("accel_noise_std_m_per_s2", c.accel_noise_std_m_per_s2);
-  RequireNonNegative("accel_model_std_m_per_s2", c.accel_model_std_m_per_s2);
-  Require(c.accel_noise_std_m_per_s2 + c.accel_model_std_m_per_s2 > 0.0, "accel_model_std_m_per_s2",
-          "accel noise and model mismatch must not both be 0", c.accel_model_std_m_per_s2);
-  Require(std::isfinite(c.mode_process_psd_m2_per_s3) && c.mode_process_psd_m2_per_s3 > 0.0,
-          "mode_process_psd_m2_per_s3", "must be finite and > 0", c.mode_process_psd_m2_per_s3);
-  RequireNonNegative("bias_process_psd_m2_per_s", c.bias_process_psd_m2_per_s);
+  kCheck.Require(std::isfinite(c.mru_delay_s) && c.mru_delay_s >= 0.0 && c.mru_delay_s <= 1.0,
+                 "mru_delay_s", "must lie in [0, 1] s", c.mru_delay_s);
+  kCheck.Require(std::isfinite(c.heave_noise_std_m) && c.heave_noise_std_m > 0.0,
+                 "heave_noise_std_m", "must be finite and > 0 (the filter divides by it)",
+                 c.heave_noise_std_m);
+  kCheck.Require(std::isfinite(c.rate_noise_std_m_per_s) && c.rate_noise_std_m_per_s > 0.0,
+                 "rate_noise_std_m_per_s", "must be finite and > 0", c.rate_noise_std_m_per_s);
+  kCheck.NonNegative("accel_noise_std_m_per_s2", c.accel_noise_std_m_per_s2);
+  kCheck.NonNegative("accel_model_std_m_per_s2", c.accel_model_std_m_per_s2);
+  kCheck.Require(c.accel_noise_std_m_per_s2 + c.accel_model_std_m_per_s2 > 0.0,
+                 "accel_model_std_m_per_s2", "accel noise and model mismatch must not both be 0",
+                 c.accel_model_std_m_per_s2);
+  kCheck.Require(std::isfinite(c.mode_process_psd_m2_per_s3) && c.mode_process_psd_m2_per_s3 > 0.0,
+                 "mode_process_psd_m2_per_s3", "must be finite and > 0",
+                 c.mode_process_psd_m2_per_s3);
+  kCheck.NonNegative("bias_process_psd_m2_per_s", c.bias_process_psd_m2_per_s);
   // T ω_max < π keeps s = 2 cos(ωT) one-to-one on the band.
-  Require(std::isfinite(c.id_period_s) && c.id_period_s > 0.0 &&
-              c.id_period_s * c.omega_max_rad_per_s < M_PI,
-          "id_period_s", "must be > 0 with id_period_s * omega_max_rad_per_s < pi", c.id_period_s);
-  Require(c.id_forgetting > 0.5 && c.id_forgetting <= 1.0, "id_forgetting", "must lie in (0.5, 1]",
-          c.id_forgetting);
-  Require(c.id_warmup_samples >= 0 && c.id_warmup_samples <= 100000, "id_warmup_samples",
-          "must lie in [0, 100000]", c.id_warmup_samples);
+  kCheck.Require(std::isfinite(c.id_period_s) && c.id_period_s > 0.0 &&
+                     c.id_period_s * c.omega_max_rad_per_s < M_PI,
+                 "id_period_s", "must be > 0 with id_period_s * omega_max_rad_per_s < pi",
+                 c.id_period_s);
+  kCheck.Require(c.id_forgetting > 0.5 && c.id_forgetting <= 1.0, "id_forgetting",
+                 "must lie in (0.5, 1]", c.id_forgetting);
+  kCheck.Require(c.id_warmup_samples >= 0 && c.id_warmup_samples <= 100000, "id_warmup_samples",
+                 "must lie in [0, 100000]", c.id_warmup_samples);
 }
 
 // s = 2 cos(ωT) <=> ω, with ω clamped to the band.
@@ -324,6 +319,43 @@ HeaveKinematics HeavePredictor::Predict(std::span<const double> s, double t_targ
     k.j_m_per_s3 -= w * w * v;
   }
   return k;
+}
+
+const ParamTable<HeavePredictorConfig>& HeavePredictorParams() {
+  using C = HeavePredictorConfig;
+  static const ParamTable<C> table(
+      "HeavePredictorConfig",
+      {
+          Integer("modes", &C::modes, Closed(1, 2), "dominant wave modes in the Kalman filter"),
+          Element("omega1_rad_per_s", "rad/s", &C::initial_omega_rad_per_s, 0, Positive(100),
+                  "initial frequency, mode 1"),
+          Element("omega2_rad_per_s", "rad/s", &C::initial_omega_rad_per_s, 1, Positive(100),
+                  "initial frequency, mode 2"),
+          Number("omega_min_rad_per_s", "rad/s", &C::omega_min_rad_per_s, Positive(100),
+                 "identified band, low"),
+          Number("omega_max_rad_per_s", "rad/s", &C::omega_max_rad_per_s, Positive(100),
+                 "identified band, high"),
+          Number("mru_delay_s", "s", &C::mru_delay_s, Closed(0, 1), "MRU latency (datasheet)"),
+          Number("heave_noise_std_m", "m", &C::heave_noise_std_m, Positive(10),
+                 "MRU heave noise σ"),
+          Number("rate_noise_std_m_per_s", "m/s", &C::rate_noise_std_m_per_s, Positive(10),
+                 "MRU rate noise σ"),
+          Number("accel_noise_std_m_per_s2", "m/s^2", &C::accel_noise_std_m_per_s2, Closed(0, 10),
+                 "MRU acceleration noise σ"),
+          Number("accel_model_std_m_per_s2", "m/s^2", &C::accel_model_std_m_per_s2, Closed(0, 10),
+                 "acceleration mismatch of the few-mode model"),
+          Number("mode_psd_m2_per_s3", "m^2/s^3", &C::mode_process_psd_m2_per_s3, Positive(1e3),
+                 "white acceleration driving each mode"),
+          Number("bias_psd_m2_per_s", "m^2/s", &C::bias_process_psd_m2_per_s, Closed(0, 1e3),
+                 "random walk of the mean heave"),
+          Flag("identify", &C::identify, "identify the mode frequencies online"),
+          Number("id_period_s", "s", &C::id_period_s, Positive(100),
+                 "identification decimation period"),
+          Number("id_forgetting", "1", &C::id_forgetting, OpenMin(0.5, 1), "RLS forgetting factor"),
+          Integer("id_warmup_samples", &C::id_warmup_samples, Closed(0, 100000),
+                  "decimated samples before the identified frequencies are used"),
+      });
+  return table;
 }
 
 }  // namespace ahcsim

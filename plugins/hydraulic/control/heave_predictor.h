@@ -21,6 +21,8 @@
 #include <array>
 #include <span>
 
+#include "config/param_table.h"
+
 namespace ahcsim {
 
 struct HeavePredictorConfig {
@@ -45,6 +47,9 @@ struct HeavePredictorConfig {
   double id_forgetting = 0.99;
   int id_warmup_samples = 20;
 };
+
+// controller.dob_ancc_plus.predictor.* (docs/parameters.md).
+const ParamTable<HeavePredictorConfig>& HeavePredictorParams();
 
 struct HeaveKinematics {
   double x_m = 0.0;        // heave relative to the heave at the controller's t = 0 (eq. P4)

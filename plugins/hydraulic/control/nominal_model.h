@@ -2,6 +2,9 @@
 // from the plant's true parameters and may be wrong on purpose.
 #pragma once
 
+#include "config/param_table.h"
+#include "io/config_checks.h"
+
 namespace ahcsim {
 
 struct NominalModel {
@@ -17,5 +20,11 @@ struct NominalModel {
   double P_t_Pa = 0.0;                // tank pressure
   double k_v = 7.3e-6;                // valve flow gain, m³/(s·√Pa) at x_v = 1
 };
+
+// controller.nominal.* (docs/parameters.md).
+const ParamTable<NominalModel>& NominalModelParams();
+
+// The checks every model-based controller makes of its nominal model (fields "nominal.*").
+void CheckNominalModel(const NominalModel& n, const ValueChecker& check);
 
 }  // namespace ahcsim

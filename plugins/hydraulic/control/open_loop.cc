@@ -72,4 +72,25 @@ std::unique_ptr<Controller> MakePassive() {
   return std::make_unique<Passive>();
 }
 
+const ParamTable<OpenLoopConfig>& OpenLoopParams() {
+  using C = OpenLoopConfig;
+  static const ParamTable<C> table(
+      "OpenLoopConfig",
+      {
+          Choice("mode", &C::mode,
+                 {{"constant", OpenLoopMode::kConstant},
+                  {"sine", OpenLoopMode::kSine},
+                  {"table", OpenLoopMode::kTable}},
+                 "open-loop command shape"),
+          Number("value", "1", &C::value, Closed(-1, 1), "constant spool command"),
+          Number("amplitude", "1", &C::amplitude, Closed(0, 1), "sine amplitude"),
+          Number("frequency_Hz", "Hz", &C::frequency_Hz, Closed(0, 1e3), "sine frequency"),
+          Number("phase_rad", "rad", &C::phase_rad, Closed(-1e3, 1e3), "sine phase"),
+          Number("start_s", "s", &C::start_s, Closed(0, 1e6), "sine starts"),
+          Number("stop_s", "s", &C::stop_s, Closed(0, 1e9), "sine stops (then 0)"),
+          Rows("table", &C::table, "rows [t_s, x_v], linear in between"),
+      });
+  return table;
+}
+
 }  // namespace ahcsim

@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "config/param_table.h"
 #include "control/controller.h"
 
 namespace ahcsim {
@@ -17,9 +18,12 @@ struct OpenLoopConfig {
   double frequency_Hz = 0.0;
   double phase_rad = 0.0;
   double start_s = 0.0;
-  double stop_s = 1e300;
+  double stop_s = 1e9;
   std::vector<std::pair<double, double>> table;  // (t, x_v), linear between, held at the ends
 };
+
+// controller.open_loop.* (docs/parameters.md).
+const ParamTable<OpenLoopConfig>& OpenLoopParams();
 
 // Throws std::invalid_argument naming the field when the config is invalid.
 std::unique_ptr<Controller> MakeOpenLoop(const OpenLoopConfig& config);

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "io/config_checks.h"
+
 namespace ahcsim {
 namespace {
 
@@ -18,30 +20,22 @@ static_assert(kDiagnosticNames.size() == kStateSize - kIntegral);
 
 enum class AntiWindup { kConditional, kBackCalculation };
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-void Require(bool ok, const std::string& field, const std::string& rule, double value) {
-  if (!ok)
-    throw std::invalid_argument("pid: " + field + " = " + Num(value) + " is invalid: " + rule);
-}
+const ValueChecker kCheck("pid: ", " is invalid: ");
 
 AntiWindup Validate(const PidConfig& c) {
-  Require(std::isfinite(c.Kp_V_per_m) && c.Kp_V_per_m > 0.0, "Kp_V_per_m", "must be finite and > 0",
-          c.Kp_V_per_m);
-  Require(std::isfinite(c.Ki_V_per_m_s) && c.Ki_V_per_m_s >= 0.0, "Ki_V_per_m_s",
-          "must be finite and >= 0", c.Ki_V_per_m_s);
-  Require(std::isfinite(c.Kd_V_s_per_m) && c.Kd_V_s_per_m >= 0.0, "Kd_V_s_per_m",
-          "must be finite and >= 0", c.Kd_V_s_per_m);
-  Require(std::isfinite(c.u_limit_V) && c.u_limit_V > 0.0, "u_limit_V", "must be finite and > 0",
-          c.u_limit_V);
-  Require(std::isfinite(c.k_x_per_V) && c.k_x_per_V > 0.0 && c.k_x_per_V * c.u_limit_V <= 1.0,
-          "k_x_per_V", "must be > 0 with k_x_per_V * u_limit_V <= 1 (spool range)", c.k_x_per_V);
-  Require(std::isfinite(c.tracking_time_s) && c.tracking_time_s > 0.0, "tracking_time_s",
-          "must be finite and > 0", c.tracking_time_s);
+  kCheck.Require(std::isfinite(c.Kp_V_per_m) && c.Kp_V_per_m > 0.0, "Kp_V_per_m",
+                 "must be finite and > 0", c.Kp_V_per_m);
+  kCheck.Require(std::isfinite(c.Ki_V_per_m_s) && c.Ki_V_per_m_s >= 0.0, "Ki_V_per_m_s",
+                 "must be finite and >= 0", c.Ki_V_per_m_s);
+  kCheck.Require(std::isfinite(c.Kd_V_s_per_m) && c.Kd_V_s_per_m >= 0.0, "Kd_V_s_per_m",
+                 "must be finite and >= 0", c.Kd_V_s_per_m);
+  kCheck.Require(std::isfinite(c.u_limit_V) && c.u_limit_V > 0.0, "u_limit_V",
+                 "must be finite and > 0", c.u_limit_V);
+  kCheck.Require(
+      std::isfinite(c.k_x_per_V) && c.k_x_per_V > 0.0 && c.k_x_per_V * c.u_limit_V <= 1.0,
+      "k_x_per_V", "must be > 0 with k_x_per_V * u_limit_V <= 1 (spool range)", c.k_x_per_V);
+  kCheck.Require(std::isfinite(c.tracking_time_s) && c.tracking_time_s > 0.0, "tracking_time_s",
+                 "must be finite and > 0", c.tracking_time_s);
   if (c.anti_windup == "conditional") return AntiWindup::kConditional;
   if (c.anti_windup == "back_calculation") return AntiWindup::kBackCalculation;
   throw std::invalid_argument("pid: anti_windup = \"" + c.anti_windup +
@@ -105,6 +99,20 @@ class Pid final : public Controller {
 std::unique_ptr<Controller> MakePid(const PidConfig& config) {
   const AntiWindup anti_windup = Validate(config);
   return std::make_unique<Pid>(config, anti_windup);
+}
+
+const ParamTable<PidConfig>& PidParams() {
+  using C = PidConfig;
+  static const ParamTable<C> table(
+      "PidConfig",
+      {
+          Number("Kp_V_per_m", "V/m", &C::Kp_V_per_m, Closed(0, 1e6), "proportional gain"),
+          Number("Ki_V_per_m_s", "V/(m*s)", &C::Ki_V_per_m_s, Closed(0, 1e6), "integral gain"),
+          Number("Kd_V_s_per_m", "V*s/m", &C::Kd_V_s_per_m, Closed(0, 1e6), "derivative gain"),
+          Number("k_x_per_V", "1/V", &C::k_x_per_V, Positive(10), "spool per volt, x_v = k_x u"),
+          Number("u_limit_V", "V", &C::u_limit_V, Positive(1000), "output limit"),
+      });
+  return table;
 }
 
 }  // namespace ahcsim

@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "config/param_table.h"
 #include "control/controller.h"
 
 namespace ahcsim {
@@ -25,6 +26,9 @@ struct PidConfig {
   std::string anti_windup = "conditional";  // "conditional" | "back_calculation"
   double tracking_time_s = 1.0;             // back-calculation time constant T_t
 };
+
+// controller.pid.* (docs/parameters.md).
+const ParamTable<PidConfig>& PidParams();
 
 // Throws std::invalid_argument naming the offending field when the configuration is invalid.
 std::unique_ptr<Controller> MakePid(const PidConfig& config);

@@ -13,6 +13,7 @@
 #include "app/build.h"
 #include "app/scenario_schema.h"
 #include "plugins/hydraulic/control/controller_kinds.h"
+#include "plugins/hydraulic/control/pid.h"
 #include "plugins/hydraulic/cylinder_plugin.h"
 
 namespace ahcsim {
@@ -118,6 +119,27 @@ TEST(ParamCoverage, ScenarioDefaultsAreTheStructInitialisers) {
   const NominalLoads loads = ReadNominalLoads(s.values());
   for (const auto& field : NominalLoadsParams().fields())
     EXPECT_EQ(field.get(loads), field.get(NominalLoads{})) << field.spec.key;
+}
+
+// A key added to a table is accepted, range-checked and read into the config with no other edit.
+TEST(ParamCoverage, ATableRowIsAWholeScenarioKey) {
+  const ScenarioSchema schema = Schema();
+  const Scenario s = ParseScenario(
+      "[controller.pid]\ntracking_time_s = 0.25\nanti_windup = \"back_calculation\"\n", "pid.toml",
+      schema, {});
+  const PidConfig read = PidParams().Read(s.values(), "controller.pid.");
+  EXPECT_EQ(read.tracking_time_s, 0.25);
+  EXPECT_EQ(read.anti_windup, "back_calculation");
+  EXPECT_EQ(PidParams()
+                .Read(ParseScenario("", "pid.toml", schema, {}).values(), "controller.pid.")
+                .tracking_time_s,
+            PidConfig{}.tracking_time_s);
+  try {
+    ParseScenario("[controller.pid]\ntracking_time_s = 0\n", "pid.toml", schema, {});
+    FAIL() << "accepted tracking_time_s = 0";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "pid.toml: controller.pid.tracking_time_s: 0 is out of range (0, 1000]");
+  }
 }
 
 }  // namespace

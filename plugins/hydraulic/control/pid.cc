@@ -111,6 +111,10 @@ const ParamTable<PidConfig>& PidParams() {
           Number("Kd_V_s_per_m", "V*s/m", &C::Kd_V_s_per_m, Closed(0, 1e6), "derivative gain"),
           Number("k_x_per_V", "1/V", &C::k_x_per_V, Positive(10), "spool per volt, x_v = k_x u"),
           Number("u_limit_V", "V", &C::u_limit_V, Positive(1000), "output limit"),
+          Choice("anti_windup", &C::anti_windup,
+                 {{"conditional", "conditional"}, {"back_calculation", "back_calculation"}},
+                 "conditional: integration frozen in saturation; back_calculation: tracking"),
+          Number("tracking_time_s", "s", &C::tracking_time_s, Positive(1e3), "anti-windup T_t"),
       });
   return table;
 }

@@ -66,6 +66,8 @@ Json MetricsJson(const Metrics& m) {
   j["rms_tracking_error_m"] = m.rms_tracking_error_m;
   j["payload_heave_p2p_m"] = m.payload_heave_p2p_m;
   j["tip_heave_p2p_m"] = m.tip_heave_p2p_m;
+  j["payload_heave_significant_m"] = m.payload_heave_significant_m;
+  j["tip_heave_significant_m"] = m.tip_heave_significant_m;
   j["peak_pressure_Pa"] = m.peak_pressure_Pa;
   j["min_pressure_Pa"] = m.min_pressure_Pa;
   j["run_peak_pressure_Pa"] = m.run_peak_pressure_Pa;

@@ -12,12 +12,14 @@
 #include "app/operability_plot.h"
 #include "app/scenario_schema.h"
 #include "app/sweep_case.h"
+#include "app/sweep_plot.h"
 #include "plugins/hydraulic/cylinder_plugin.h"
 #include "render/image.h"
 #include "sea/spectral_periods.h"
 #include "sweep/case_id.h"
 #include "sweep/manifest.h"
 #include "sweep/merge.h"
+#include "sweep/plot_data.h"
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_outputs.h"
 #include "sweep/sweep_runner.h"
@@ -88,7 +90,7 @@ class ProgressBar {
   double last_s_ = -1;
 };
 
-// Writes the tables and the heat map of `dir`; returns the exit status.
+// Writes the tables, the heat map and the plot of `dir`; returns the exit status.
 int FinishTables(const std::string& dir, const Manifest& m, bool quiet, const std::string& detail) {
   const std::map<std::size_t, CaseResult> results = ReadCaseResults(dir, m);
   const SweepTables tables = BuildSweepTables(m, results);
@@ -101,6 +103,14 @@ int FinishTables(const std::string& dir, const Manifest& m, bool quiet, const st
   if (tables.operability) {
     try {
       WriteOperabilityPng(m, *tables.operability, dir + "/operability.png");
+    } catch (const RenderError& e) {
+      std::cerr << "ahcsim: " << e.what() << "\n";
+      return 4;
+    }
+  }
+  if (const std::optional<PlotData> plot = BuildPlotData(m, results)) {
+    try {
+      WriteSweepPlotPng(*plot, dir);
     } catch (const RenderError& e) {
       std::cerr << "ahcsim: " << e.what() << "\n";
       return 4;
@@ -151,6 +161,7 @@ int SweepCommand(const SweepCommandOptions& options) {
     m.sweep_file = sweep.source_file;
     m.parameter_keys = sweep.parameter_keys;
     m.operability = sweep.operability;
+    m.plot = sweep.plot;
     m.shard = shard;
     m.timeseries = sweep.timeseries;
     scenarios.reserve(sweep.cases.size());

@@ -168,10 +168,12 @@ Metrics MetricsAccumulator::Result() const {
   m.payload_heave_p2p_m = payload_max_ - payload_min_;
   m.tip_heave_p2p_m = tip_max_ - tip_min_;
   const double tip_sigma = stddev(tip_sum_, tip_sq_);
+  const double payload_sigma = stddev(payload_sum_, payload_sq_);
+  m.payload_heave_significant_m = 4.0 * payload_sigma;
+  m.tip_heave_significant_m = 4.0 * tip_sigma;
   m.compensation_efficiency =
       m.tip_heave_p2p_m > 0 ? 1.0 - m.payload_heave_p2p_m / m.tip_heave_p2p_m : 0.0;
-  m.compensation_efficiency_rms =
-      tip_sigma > 0 ? 1.0 - stddev(payload_sum_, payload_sq_) / tip_sigma : 0.0;
+  m.compensation_efficiency_rms = tip_sigma > 0 ? 1.0 - payload_sigma / tip_sigma : 0.0;
   m.max_tracking_error_m = err_max_;
   m.rms_tracking_error_m = std::sqrt(err_sq_ / n);
   m.peak_pressure_Pa = peak_P_;

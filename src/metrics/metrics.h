@@ -24,6 +24,10 @@ struct Metrics {
   double rms_tracking_error_m = 0;
   double payload_heave_p2p_m = 0;
   double tip_heave_p2p_m = 0;
+  // Significant heave 4σ (as the significant wave height H_s = 4√m0), σ about the window
+  // mean: a sine of amplitude a gives 2√2·a.
+  double payload_heave_significant_m = 0;
+  double tip_heave_significant_m = 0;
   // Chamber pressure extremes over every pressure substep (not only at step or output samples):
   // inside the metrics window, and over the whole run.
   double peak_pressure_Pa = 0;
@@ -68,8 +72,8 @@ class MetricsAccumulator {
   void CheckMujocoWarnings(const StepRecord& r);
 
   double settle_s_, spool_limit_, dt_s_, burst_pressure_Pa_;
-  int sig_P_i_, sig_P_o_, sig_P_min_substep_, sig_P_max_substep_, sig_supply_power_, sig_relief_, sig_anticav_, sig_end_stop_, sig_x_p_,
-      sig_v_p_;
+  int sig_P_i_, sig_P_o_, sig_P_min_substep_, sig_P_max_substep_, sig_supply_power_, sig_relief_,
+      sig_anticav_, sig_end_stop_, sig_x_p_, sig_v_p_;
   bool in_end_stop_ = false, in_relief_ = false, in_cavitation_ = false, in_slack_ = false,
        in_snap_ = false, in_vacuum_ = false, in_burst_ = false;
   std::array<int, mjNWARNING> mujoco_warnings_{};  // counters seen so far

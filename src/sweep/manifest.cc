@@ -67,13 +67,18 @@ Json OperabilityToJson(const std::optional<OperabilitySpec>& o, bool with_path) 
   return j;
 }
 
+Json PlotToJson(const PlotSpec& p) {
+  return {{"x", p.x}, {"y", p.y}, {"title", p.title}};
+}
+
 }  // namespace
 
 std::string Manifest::Fingerprint() const {
-  const Json j = {{"parameter_keys", parameter_keys},
-                  {"cases", CasesToJson(*this)},
-                  {"operability", OperabilityToJson(operability, false)},
-                  {"scatter", scatter ? ScatterToJson(*scatter) : Json(nullptr)}};
+  Json j = {{"parameter_keys", parameter_keys},
+            {"cases", CasesToJson(*this)},
+            {"operability", OperabilityToJson(operability, false)},
+            {"scatter", scatter ? ScatterToJson(*scatter) : Json(nullptr)}};
+  if (plot) j["plot"] = PlotToJson(*plot);  // absent without one: older folders keep theirs
   return Hex(Fnv1a64(j.dump()), 16);
 }
 
@@ -88,6 +93,7 @@ Json ManifestToJson(const Manifest& m) {
   j["parameter_keys"] = m.parameter_keys;
   j["operability"] = OperabilityToJson(m.operability, true);
   j["scatter"] = m.scatter ? ScatterToJson(*m.scatter) : Json(nullptr);
+  if (m.plot) j["plot"] = PlotToJson(*m.plot);
   j["cases"] = CasesToJson(m);
   return j;
 }
@@ -111,6 +117,11 @@ Manifest ManifestFromJson(const Json& j, const std::string& where) {
       m.operability = spec;
     }
     if (const Json& s = j.at("scatter"); !s.is_null()) m.scatter = ScatterFromJson(s);
+    if (j.contains("plot")) {
+      const Json& p = j.at("plot");
+      m.plot = PlotSpec{p.at("x").get<std::string>(), p.at("y").get<std::vector<std::string>>(),
+                        p.at("title").get<std::string>()};
+    }
     for (const auto& c : j.at("cases")) {
       ManifestCase mc;
       mc.index = c.at("index").get<std::size_t>();

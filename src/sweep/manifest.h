@@ -1,6 +1,7 @@
 // DIR/sweep.json: everything the tables need besides the case results — the case list with ids,
-// parameters and sea-state axes, the operability criterion and the scatter table (copied in, so
-// `ahcsim merge` needs neither the sweep file nor the data folder), and which shard ran here.
+// parameters and sea-state axes, the operability criterion, the plot and the scatter table (copied
+// in, so `ahcsim merge` needs neither the sweep file nor the data folder), and which shard ran
+// here.
 #pragma once
 
 #include <cstddef>
@@ -46,9 +47,11 @@ struct Manifest {
   std::vector<ManifestCase> cases;  // every case of the sweep, whichever shard ran here
   std::optional<OperabilitySpec> operability;
   std::optional<ScatterTable> scatter;
+  std::optional<PlotSpec> plot;
   Shard shard;
   bool timeseries = false;
-  // Shards of one sweep have the same fingerprint (cases, ids and operability; not the shard).
+  // Shards of one sweep have the same fingerprint (cases, ids, operability and plot; not the
+  // shard).
   std::string Fingerprint() const;
 };
 

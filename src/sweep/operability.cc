@@ -21,14 +21,6 @@ std::string Trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
-std::string UnknownColumn(const std::string& name, const std::vector<std::string>& columns) {
-  std::string problem = "unknown column \"" + name + "\"";
-  if (const auto hint = SuggestKey(name, columns)) problem += " (did you mean " + *hint + "?)";
-  std::string list;
-  for (const auto& c : columns) list += (list.empty() ? "" : ", ") + c;
-  return problem + " (valid: " + list + ")";
-}
-
 bool Compare(double a, CompareOp op, double b) {
   switch (op) {
     case CompareOp::kLess:
@@ -104,6 +96,14 @@ void WeightByScatter(const ScatterTable& scatter, OperabilityTable* t) {
 
 }  // namespace
 
+std::string UnknownColumnProblem(const std::string& name, const std::vector<std::string>& columns) {
+  std::string problem = "unknown column \"" + name + "\"";
+  if (const auto hint = SuggestKey(name, columns)) problem += " (did you mean " + *hint + "?)";
+  std::string list;
+  for (const auto& c : columns) list += (list.empty() ? "" : ", ") + c;
+  return problem + " (valid: " + list + ")";
+}
+
 Criterion ParseCriterion(const std::string& text, const std::vector<std::string>& columns) {
   static const std::pair<const char*, CompareOp> kOps[] = {
       {"<=", CompareOp::kLessEqual}, {">=", CompareOp::kGreaterEqual}, {"==", CompareOp::kEqual},
@@ -129,7 +129,7 @@ Criterion ParseCriterion(const std::string& text, const std::vector<std::string>
   if (c.lhs.empty() || rhs.empty() || rhs.find_first_of("<>=!") != std::string::npos)
     throw std::invalid_argument(form);
   if (std::find(columns.begin(), columns.end(), c.lhs) == columns.end())
-    throw std::invalid_argument(UnknownColumn(c.lhs, columns));
+    throw std::invalid_argument(UnknownColumnProblem(c.lhs, columns));
   double v = 0;
   const auto r = std::from_chars(rhs.data(), rhs.data() + rhs.size(), v);
   if (r.ec == std::errc() && r.ptr == rhs.data() + rhs.size()) {
@@ -138,7 +138,7 @@ Criterion ParseCriterion(const std::string& text, const std::vector<std::string>
   } else if (std::find(columns.begin(), columns.end(), rhs) != columns.end()) {
     c.rhs_column = rhs;
   } else {
-    throw std::invalid_argument(UnknownColumn(rhs, columns));
+    throw std::invalid_argument(UnknownColumnProblem(rhs, columns));
   }
   return c;
 }

@@ -29,6 +29,9 @@ struct Criterion {
 // `columns` are the names a criterion may use.
 Criterion ParseCriterion(const std::string& text, const std::vector<std::string>& columns);
 
+// "unknown column \"<name>\" (did you mean ...?) (valid: <columns>)".
+std::string UnknownColumnProblem(const std::string& name, const std::vector<std::string>& columns);
+
 // The numeric cells of one results row, by column name (a missing or non-numeric cell is absent).
 using NumericRow = std::map<std::string, double>;
 

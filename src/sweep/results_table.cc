@@ -59,6 +59,8 @@ const std::vector<std::string>& MetricColumns() {
                                                     "rms_tracking_error_m",
                                                     "payload_heave_p2p_m",
                                                     "tip_heave_p2p_m",
+                                                    "payload_heave_significant_m",
+                                                    "tip_heave_significant_m",
                                                     "peak_pressure_Pa",
                                                     "valve_saturation_fraction",
                                                     "hydraulic_energy_J",

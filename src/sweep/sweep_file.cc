@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -21,9 +23,12 @@ namespace ahcsim {
 namespace {
 
 constexpr std::size_t kMaxCases = 1000000;
-const std::vector<std::string> kTopKeys = {"base", "name",  "timeseries", "set",
-                                           "grid", "cases", "operability"};
+const std::vector<std::string> kTopKeys = {"base", "name",  "timeseries",  "set",
+                                           "grid", "cases", "operability", "plot"};
 const std::vector<std::string> kOperabilityKeys = {"criteria", "combine", "scatter"};
+const std::vector<std::string> kPlotKeys = {"x", "y", "title"};
+// One colour per line (app/sweep_plot.cc).
+constexpr std::size_t kMaxPlotLines = 6;
 
 struct Leaf {
   std::string key;  // dotted, relative to the table it came from
@@ -170,6 +175,72 @@ std::vector<std::string> StringList(const std::string& file, const toml::node& n
     out.push_back(s->get());
   }
   return out;
+}
+
+bool IsNumber(const std::string& text) {
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  return !text.empty() && r.ec == std::errc() && r.ptr == text.data() + text.size() &&
+         std::isfinite(v);
+}
+
+// [plot]: x the sweep's only parameter key, with numeric values; y results.csv columns.
+PlotSpec ParsePlot(const std::string& file, const toml::node& node, const SweepDefinition& sweep) {
+  const toml::table& t = TableOrFail(file, node, "plot", "x, y and title");
+  for (const auto& [k, v] : t) {
+    const std::string key(k.str());
+    if (std::find(kPlotKeys.begin(), kPlotKeys.end(), key) == kPlotKeys.end())
+      Fail(file, "plot." + key,
+           "unknown key" + Hint(key, kPlotKeys) + " (valid: " + JoinNames(kPlotKeys) + ")");
+  }
+  PlotSpec spec;
+  const toml::node* x = t.get("x");
+  if (!x)
+    Fail(file, "plot.x", "missing: the grid or case key along x, e.g. x = \"sea.heading_deg\"");
+  if (!x->is_string()) Fail(file, "plot.x", "expected a string: a grid or case key");
+  spec.x = x->as_string()->get();
+  const auto& keys = sweep.parameter_keys;
+  if (std::find(keys.begin(), keys.end(), spec.x) == keys.end())
+    Fail(file, "plot.x",
+         "\"" + spec.x + "\" is not a grid or case key" + Hint(spec.x, keys) +
+             " (valid: " + JoinNames(keys) + ")");
+  if (keys.size() != 1)
+    Fail(file, "plot.x",
+         "a plot needs a one-dimensional sweep, but this one varies " + JoinNames(keys));
+  for (const SweepCase& c : sweep.cases) {
+    if (c.params.empty())
+      Fail(file, "plot.x", "case " + std::to_string(c.index) + " does not set \"" + spec.x + "\"");
+    if (!IsNumber(c.params.front().text))
+      Fail(file, "plot.x",
+           "\"" + spec.x + "\" = " + c.params.front().toml + " is not a number (x needs numbers)");
+  }
+  const toml::node* y = t.get("y");
+  if (!y)
+    Fail(file, "plot.y",
+         "missing: an array of results.csv columns, e.g. [\"tip_heave_significant_m\"]");
+  spec.y = StringList(file, *y, "plot.y", "results.csv columns");
+  if (spec.y.empty() || spec.y.size() > kMaxPlotLines)
+    Fail(file, "plot.y",
+         "expected 1 to " + std::to_string(kMaxPlotLines) + " columns, got " +
+             std::to_string(spec.y.size()));
+  const std::vector<std::string> columns = CriterionColumns({});
+  for (std::size_t i = 0; i < spec.y.size(); ++i) {
+    const std::string where = "plot.y[" + std::to_string(i) + "]";
+    if (std::find(columns.begin(), columns.end(), spec.y[i]) == columns.end())
+      Fail(file, where, UnknownColumnProblem(spec.y[i], columns));
+    if (std::find(spec.y.begin(), spec.y.begin() + static_cast<long>(i), spec.y[i]) !=
+        spec.y.begin() + static_cast<long>(i))
+      Fail(file, where, "\"" + spec.y[i] + "\" given twice");
+  }
+  if (const toml::node* title = t.get("title")) {
+    const auto* text = title->as_string();
+    // MuJoCo's chart fonts are ASCII only.
+    if (!text || !std::all_of(text->get().begin(), text->get().end(),
+                              [](char c) { return c >= ' ' && c <= '~'; }))
+      Fail(file, "plot.title", "expected a string of printable ASCII characters");
+    spec.title = text->get();
+  }
+  return spec;
 }
 
 bool FileSafeName(const std::string& name) {
@@ -367,6 +438,7 @@ SweepDefinition ParseSweep(const std::string& toml_text, const std::string& sour
     }
     sweep.operability = spec;
   }
+  if (const toml::node* plot = root.get("plot")) sweep.plot = ParsePlot(file, *plot, sweep);
   return sweep;
 }
 

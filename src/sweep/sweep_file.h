@@ -1,7 +1,7 @@
 // A sweep file (TOML, docs/sweep.md): a base scenario, overrides for every case, a grid over
-// any scenario keys and/or an explicit case list, optional per-case time series, and an
-// operability criterion. Loading validates every key and value against the scenario schema, so
-// a typo is refused before any case runs: "<file>: <key>: <problem> (valid: ...)".
+// any scenario keys and/or an explicit case list, optional per-case time series, an
+// operability criterion and a plot. Loading validates every key and value against the scenario
+// schema, so a typo is refused before any case runs: "<file>: <key>: <problem> (valid: ...)".
 #pragma once
 
 #include <cstddef>
@@ -33,6 +33,14 @@ struct OperabilitySpec {
   std::string scatter_path;               // resolved; empty: no scatter weighting
 };
 
+// A line chart of a one-dimensional sweep (DIR/plot.png): results.csv columns against the
+// sweep's only parameter key.
+struct PlotSpec {
+  std::string x;               // the grid or case key along x; numeric values
+  std::vector<std::string> y;  // results.csv columns, one line each
+  std::string title;           // empty: the sweep name
+};
+
 struct SweepDefinition {
   std::string source_file;
   std::string name;                         // `name`, or the file stem
@@ -42,6 +50,7 @@ struct SweepDefinition {
   std::vector<SweepCase> cases;             // grid (first key slowest) × explicit cases
   bool timeseries = false;                  // per-case DIR/cases/<id>/timeseries.csv
   std::optional<OperabilitySpec> operability;
+  std::optional<PlotSpec> plot;
 };
 
 // Parses and validates `path`. Throws ScenarioError naming the file, the key and the range.

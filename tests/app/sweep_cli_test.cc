@@ -2,6 +2,7 @@
 // determinism across -j and shards, resume after a SIGKILL, failing cases and refusals.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <lodepng.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -271,6 +272,34 @@ TEST(SweepCli, PerCaseTimeSeriesWhenAsked) {
   EXPECT_EQ(series, 2);
 }
 
+// [plot]: DIR/plot.png (900 x 500) once every case has a result: not in a shard's folder, in the
+// merged one. The significant heaves are results.csv columns.
+TEST(SweepCli, OneDimensionalSweepWritesItsPlot) {
+  const fs::path whole = FreshDir("plot"), s1 = FreshDir("plot_shard1"),
+                 s2 = FreshDir("plot_shard2"), merged = FreshDir("plot_merged");
+  const std::string sweep = "sweep " + kData + "plot_1d.toml -q -j 2 ";
+  ASSERT_EQ(Ahcsim(sweep + "-o " + whole.string()).status, 0);
+  std::vector<unsigned char> rgb;
+  unsigned width = 0, height = 0;
+  ASSERT_EQ(lodepng::decode(rgb, width, height, (whole / "plot.png").string(), LCT_RGB, 8), 0u);
+  EXPECT_EQ(width, 900u);
+  EXPECT_EQ(height, 500u);
+  const auto rows = CsvRows(whole / "results.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  const std::size_t tip = Column(rows[0], "tip_heave_significant_m"),
+                    payload = Column(rows[0], "payload_heave_significant_m");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_GT(std::stod(rows[i][tip]), 0.0) << i;
+    EXPECT_GT(std::stod(rows[i][payload]), 0.0) << i;
+  }
+  ASSERT_EQ(Ahcsim(sweep + "--shard 1/2 -o " + s1.string()).status, 0);
+  ASSERT_EQ(Ahcsim(sweep + "--shard 2/2 -o " + s2.string()).status, 0);
+  EXPECT_FALSE(fs::exists(s1 / "plot.png"));
+  ASSERT_EQ(Ahcsim("merge " + s1.string() + " " + s2.string() + " -q -o " + merged.string()).status,
+            0);
+  EXPECT_EQ(Slurp(merged / "plot.png"), Slurp(whole / "plot.png"));
+}
+
 TEST(SweepCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const fs::path dir = FreshDir("bad");
   struct Case {
@@ -279,6 +308,9 @@ TEST(SweepCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const Case cases[] = {
       {"sweep " + kData + "bad_grid_key.toml -o " + dir.string(),
        "bad_grid_key.toml: grid.sea.Hs: unknown scenario key (did you mean sea.Hs_m?)"},
+      {"sweep " + kData + "bad_plot_column.toml -o " + dir.string(),
+       "bad_plot_column.toml: plot.y[0]: unknown column \"tip_heave_significant\" (did you mean "
+       "tip_heave_significant_m?)"},
       {"sweep " + kData + "no_such_sweep.toml -o " + dir.string(), "cannot read sweep"},
       {"sweep " + kData + "grid_2x2.toml --shard 3/2 -o " + dir.string(),
        "--shard: \"3/2\" is out of range"},

@@ -107,6 +107,60 @@ TEST(SweepFile, OperabilitySectionIsParsed) {
   EXPECT_EQ(s.operability->scatter_path, "data/x.csv");
 }
 
+TEST(SweepFile, PlotSectionIsParsed) {
+  const SweepDefinition s = Parse(
+      "base = \"b.toml\"\n[grid]\nsea.heading_deg = [0, 30]\n[plot]\nx = \"sea.heading_deg\"\n"
+      "y = [\"tip_heave_significant_m\", \"payload_heave_significant_m\"]\ntitle = \"Hs [m]\"\n");
+  ASSERT_TRUE(s.plot);
+  EXPECT_EQ(s.plot->x, "sea.heading_deg");
+  EXPECT_EQ(s.plot->y,
+            (std::vector<std::string>{"tip_heave_significant_m", "payload_heave_significant_m"}));
+  EXPECT_EQ(s.plot->title, "Hs [m]");
+  EXPECT_FALSE(Parse("base = \"b.toml\"\n").plot);
+}
+
+TEST(SweepFile, RefusesBadPlotSectionNamingFileAndKey) {
+  const std::string base = "base = \"b.toml\"\n[grid]\nsea.heading_deg = [0, 30]\n";
+  const std::string y = "y = [\"tip_heave_significant_m\"]\n";
+  struct Case {
+    std::string text, message;
+  };
+  const Case cases[] = {
+      {base + "[plot]\nx = \"sea.heading_deg\"\n" + y + "colour = 1\n",
+       "sweeps/s.toml: plot.colour: unknown key (valid: x, y, title)"},
+      {base + "[plot]\n" + y, "sweeps/s.toml: plot.x: missing"},
+      {base + "[plot]\nx = \"sea.heading\"\n" + y,
+       "sweeps/s.toml: plot.x: \"sea.heading\" is not a grid or case key (did you mean "
+       "sea.heading_deg?)"},
+      {base + "seed = [1, 2]\n[plot]\nx = \"sea.heading_deg\"\n" + y,
+       "sweeps/s.toml: plot.x: a plot needs a one-dimensional sweep, but this one varies "
+       "sea.heading_deg, seed"},
+      {"base = \"b.toml\"\n[grid]\ncontroller.type = [\"pid\"]\n[plot]\nx = "
+       "\"controller.type\"\n" +
+           y,
+       "sweeps/s.toml: plot.x: \"controller.type\" = \"pid\" is not a number"},
+      {base + "[plot]\nx = \"sea.heading_deg\"\n",
+       "sweeps/s.toml: plot.y: missing: an array of results.csv columns"},
+      {base + "[plot]\nx = \"sea.heading_deg\"\ny = []\n",
+       "sweeps/s.toml: plot.y: expected 1 to 6 columns, got 0"},
+      {base + "[plot]\nx = \"sea.heading_deg\"\ny = [\"steps\", \"tip_heave_significant\"]\n",
+       "sweeps/s.toml: plot.y[1]: unknown column \"tip_heave_significant\" (did you mean "
+       "tip_heave_significant_m?)"},
+      {base + "[plot]\nx = \"sea.heading_deg\"\ny = [\"steps\", \"steps\"]\n",
+       "sweeps/s.toml: plot.y[1]: \"steps\" given twice"},
+      {base + "[plot]\nx = \"sea.heading_deg\"\ny = [1]\n",
+       "sweeps/s.toml: plot.y[0]: expected a string"},
+      {base + "[plot]\nx = \"sea.heading_deg\"\n" + y + "title = \"\u00b0\"\n",
+       "sweeps/s.toml: plot.title: expected a string of printable ASCII characters"},
+      {"base = \"b.toml\"\nplot = 1\n", "sweeps/s.toml: plot: expected a table"},
+  };
+  for (const auto& c : cases) {
+    const std::string message = Refusal(c.text);
+    EXPECT_EQ(message.rfind(c.message, 0), 0u) << "input:\n" << c.text << "\nmessage: " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
 TEST(SweepFile, RefusesBadInputNamingFileKeyAndRange) {
   const std::string base = "base = \"b.toml\"\n";
   struct Case {

@@ -57,7 +57,7 @@ function(ahcsim_layer name)
 endfunction()
 
 # 0 base: files, CSV, numbers, suggestions, error types.
-ahcsim_layer(ahcsim_base DIRS src/io LINKS Threads::Threads)
+ahcsim_layer(ahcsim_base DIRS src/io src/config LINKS Threads::Threads)
 target_include_directories(ahcsim_base PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR})
 target_compile_definitions(ahcsim_base PUBLIC AHCSIM_VERSION="${PROJECT_VERSION}"
                            AHCSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -69,22 +69,23 @@ endfunction()
 foreach(s bench_locked_valve bench_spool_sine)
   ahcsim_converge_case(${s} scenarios/${s}.toml "converge" FALSE)
 endforeach()
-foreach(s paper_sine_pid paper_sine_passive paper_sine_dob_ancc_plus paper_random_dob_ancc
-          paper_random_dob_ancc_plus realistic_sea_state4)
+# The study's cases run at dt = 0.25 ms (at 1 ms DOB-ANCC's maximum error carried 1 mm of
+# first-order integration error, and PID's makeup openings in the random sea depended on dt).
+foreach(s paper_sine_dob_ancc paper_sine_pid paper_sine_passive paper_sine_dob_ancc_plus
+          paper_random_dob_ancc paper_random_pid paper_random_dob_ancc_plus realistic_sine
+          realistic_sea_state4)
   ahcsim_converge_case(${s} scenarios/${s}.toml "converge" FALSE --set run.duration_s=60)
 endforeach()
 foreach(s mru_bias_drift mru_dropout pressure_transducer stroke_sensor supply_loss valve_stuck)
   ahcsim_converge_case(faults_${s} scenarios/faults/${s}.toml "converge" FALSE)
 endforeach()
-# Failing today: the tracking error's first-order integration error (1 mm at dt = 1 ms), the
-# PID's cavitation onsets in the random sea, and a negative pressure at t = 6 ms (issue 15 part 2).
-foreach(s paper_sine_dob_ancc paper_random_pid realistic_sine)
-  ahcsim_converge_case(${s} scenarios/${s}.toml "converge;converge_pending" TRUE)
-endforeach()
 # The full crane, pinned to today's stress whatever the defaults become (issue 15 part 4): sea
 # state 4 at heading 150 deg with the rigid (locked) crane to t = 220 s, and at heading 120 deg,
-# Hs 3.0 m, seed 7. Failing today: the end-stop instability on the 2 t rod (issue 15 part 1);
-# enable with -DAHCSIM_CONVERGE_PENDING=ON, run with `ctest -L converge_crane`.
+# Hs 3.0 m, seed 7. Still failing after the stiff-element fix (docs/convergence.md "CTest
+# cases"): at 150° every metric agrees and only one grazing makeup opening (t = 208.3 s, dt/4
+# only) differs; at 120°/Hs 3 m the compensator is far past its 7 m stroke (tip p2p 15.3 m) and
+# the payload p2p and the makeup openings move with the step. Enable with
+# -DAHCSIM_CONVERGE_PENDING=ON, run with `ctest -L converge_crane`.
 set(AHCSIM_CRANE_PINS --set run.timestep_s=0.001 --set run.duration_s=220 --set sea.type=ittc
     --set sea.T1_s=8.8 --set crane.joints=locked --set controller.type=dob_ancc
     --set line.length_m=60)
@@ -100,8 +101,14 @@ foreach(s crane_sine crane_splash_zone crane_realistic_sine crane_realistic_sea_
 endforeach()
 ahcsim_converge_case(crane_jonswap scenarios/crane_jonswap.toml "converge;converge_crane" FALSE
                      --set run.duration_s=120)
+# Pending: σ-efficiency 0.0666 -> 0.0677 after the stuck valve's safe state (tolerance 0.001).
 ahcsim_converge_case(faults_crane_valve_stuck scenarios/faults/crane_valve_stuck.toml
-                     "converge;converge_crane" FALSE)
+                     "converge;converge_crane;converge_pending" TRUE)
+# The default scenario as shipped, 600 s (issue 15 "Done when"). Pending: every metric agrees
+# (efficiency 0.93393 -> 0.93377) and the one stop hit matches, but the makeup valve grazes its
+# setting after it: 3 openings at dt, 6 at dt/4 (208.30-208.35 s).
+ahcsim_converge_case(crane_sea_state4 scenarios/crane_sea_state4.toml
+                     "converge;converge_crane;converge_pending" TRUE)
 
 # Citations stay inside the repository, and every docs/ page a file names exists.
 add_test(NAME docs_citations

@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-#include "regress/series.h"
+#include "io/number_format.h"
 
 namespace ahcsim::converge {
 
@@ -65,9 +65,9 @@ std::vector<PinnedRate> PinnedRates(const Scenario& base) {
 std::vector<std::string> LevelOverrides(const Scenario& base, int factor) {
   const double dt_s = base.Number("run.timestep_s");
   std::vector<std::string> sets{"run.timestep_s=" +
-                                regress::ShortestText(dt_s / static_cast<double>(factor))};
+                                ShortestNumber(dt_s / static_cast<double>(factor))};
   for (const PinnedRate& r : PinnedRates(base))
-    if (r.every_step) sets.push_back(r.key + "=" + regress::ShortestText(r.rate_hz));
+    if (r.every_step) sets.push_back(r.key + "=" + ShortestNumber(r.rate_hz));
   sets.emplace_back("output.plots=false");
   sets.emplace_back("output.video=false");
   return sets;

@@ -14,8 +14,9 @@ namespace ahcsim {
 namespace {
 
 Scenario ShortDefaultScenario(double duration_s) {
+  // At 1 kHz: the frame-time tests below count frames on a 1 ms step grid.
   return LoadScenarioFile("scenarios/paper_sine_dob_ancc.toml",
-                          {"run.duration_s=" + std::to_string(duration_s)});
+                          {"run.duration_s=" + std::to_string(duration_s), "run.timestep_s=0.001"});
 }
 
 // Simulation keeps pointers into the registry: it must outlive every Simulation.

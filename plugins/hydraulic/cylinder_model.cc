@@ -113,13 +113,15 @@ FluidState FluidDerivative(double x_p, double v_p, const FluidState& s, double c
 
 int ChooseSubsteps(double x_p, const FluidState& s, double command, double dt_s,
                    const CylinderParams& p, double v_p) {
+  // One evaluation gives both the valve's slopes (for λ) and the pressure rate with the piston
+  // moving (for the pressure-change rule below); the slopes do not depend on ẋ_p.
   FluidFlows f{};
-  FluidDerivativeImpl(x_p, 0.0, s, command, p, &f, false, Slopes::kCompute);
+  const FluidState rate = FluidDerivativeImpl(x_p, v_p, s, command, p, &f, false, Slopes::kCompute);
   const double V_i = Guarded(PistonVolume_m3(x_p, p), p.V_i_dead_m3);
   const double V_o = Guarded(RodVolume_m3(x_p, p), p.V_o_dead_m3);
   double conductance_i = std::abs(f.valve.dQi_dPi) + p.C_ip_m3_per_s_Pa;
   double conductance_o = std::abs(f.valve.dQo_dPo) + p.C_ip_m3_per_s_Pa;
-  // Relief and anti-cavitation valves are integrated implicitly (LinearlyImplicitPressureStep), so
+  // Relief and anti-cavitation valves are integrated implicitly (ImplicitPressureStep), so
   // their stiff gains do not limit the substep.
   const double beta_i = EffectiveBulkModulus_Pa(s.P_i_Pa, p);
   const double beta_o = EffectiveBulkModulus_Pa(s.P_o_Pa, p);
@@ -134,7 +136,6 @@ int ChooseSubsteps(double x_p, const FluidState& s, double command, double dt_s,
   // at several m/s the piston term β·A·|ẋ_p|/V alone would swing P_o by tens of MPa in one
   // coarse substep, so no substep may move a pressure by more than
   // substep_max_pressure_change_Pa at the step's starting rate.
-  const FluidState rate = FluidDerivativeImpl(x_p, v_p, s, command, p, nullptr, false);
   const double pressure_rate_Pa_per_s = std::max(std::abs(rate.P_i_Pa), std::abs(rate.P_o_Pa));
   const double n = std::max(
       std::ceil(lambda * dt_s / p.substep_stiffness_target),

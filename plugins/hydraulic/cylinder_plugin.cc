@@ -39,11 +39,9 @@ NumericAttribute Switch(std::string key, double def, std::string description) {
 // Indices of HydraulicCylinderSpec().signals that Signal reads directly.
 enum SignalIndex : int { kSignalStroke = 0, kSignalStrokeRate = 1, kSignalPi = 2, kSignalPo = 3 };
 
-// Forces along the joint axis (positive = extension = pays line out), in N, and the slope of the
-// stiff ones that the master integrates implicitly.
+// Forces along the joint axis (positive = extension = pays line out), in N.
 struct AxialForces {
   double hydraulic_N = 0, friction_N = 0, drag_N = 0, buoyancy_N = 0, gas_N = 0, end_stop_N = 0;
-  double stiff_damping_N_s_per_m = 0;
   double total() const {
     return hydraulic_N - friction_N + drag_N + buoyancy_N - gas_N + end_stop_N;
   }
@@ -67,12 +65,17 @@ class CylinderInstance final : public PluginInstance {
   }
   std::string TimestepProblem(const mjModel* m, const mjData* d, double dt_s) const override;
   ImplicitDamping StiffDamping(const mjModel* m, const mjData* d,
-                               std::span<const mjtNum> state) const override {
-    return {dof_adr_, Forces(m, d, state).stiff_damping_N_s_per_m};
+                               std::span<const mjtNum> /*state*/) const override {
+    return {dof_adr_, StiffSlope_N_s_per_m(EndStop(m, d), StrokeRate(d))};
   }
 
  private:
   AxialForces Forces(const mjModel* m, const mjData* d, std::span<const mjtNum> state) const;
+  struct EndStopForce {
+    double force_N = 0, damping_N_s_per_m = 0;
+  };
+  EndStopForce EndStop(const mjModel* m, const mjData* d) const;
+  double StiffSlope_N_s_per_m(const EndStopForce& stop, double v_m_per_s) const;
   FluidState Fluid(std::span<const mjtNum> s) const {
     return {s[kStatePi], s[kStatePo], s[kStateSpool], s[kStateSpoolRate]};
   }
@@ -248,31 +251,40 @@ AxialForces CylinderInstance::Forces(const mjModel* m, const mjData* d,
         -rho_water_ * displaced_volume_m3_ * (axis[0] * g[0] + axis[1] * g[1] + axis[2] * g[2]);
   }
   if (gas_enabled_) f.gas_N = GasSpringForce_N(x, gas_);
-  if (friction_enabled_) f.stiff_damping_N_s_per_m = FrictionSlope_N_s_per_m(v, friction_);
-  if (end_stops_enabled_) {
-    const double half = 0.5 * cyl_.stroke_m;
-    const double penetration_m = x > half ? x - half : (x < -half ? x + half : 0.0);
-    if (penetration_m != 0.0) {
-      // Kelvin–Voigt stop on the joint's effective inertia of this step (docs/hydraulics.md
-      // "End stops"): the spring explicit, the damper implicit. It pushes, never pulls the
-      // piston back in as it leaves.
-      const double m_eff = 1.0 / JointInverseInertia(m, d, dof_adr_);
-      const double c = end_stop_damping_ > 0.0
-                           ? end_stop_damping_
-                           : 2.0 * end_stop_damping_ratio_ * std::sqrt(end_stop_stiffness_ * m_eff);
-      const double F = -end_stop_stiffness_ * penetration_m - c * v;
-      f.end_stop_N = x > 0 ? std::min(0.0, F) : std::max(0.0, F);
-      if (f.end_stop_N != 0.0) {
-        f.stiff_damping_N_s_per_m += c;
-        // Should the inertia fall during the run below what the explicit spring can carry
-        // (ω·dt ≥ 2 is unstable), the spring goes implicit too for that step: −k·(δ + h·v⁺).
-        const double h = m->opt.timestep;
-        if (end_stop_stiffness_ * h * h / m_eff > kMaxExplicitSpringPhase * kMaxExplicitSpringPhase)
-          f.stiff_damping_N_s_per_m += end_stop_stiffness_ * h;
-      }
-    }
-  }
+  f.end_stop_N = EndStop(m, d).force_N;
   return f;
+}
+
+// (x_p, ẋ_p, the step's mass matrix factor) => the end-stop force and the damping it carries.
+CylinderInstance::EndStopForce CylinderInstance::EndStop(const mjModel* m, const mjData* d) const {
+  if (!end_stops_enabled_) return {};
+  const double x = Stroke(d), v = StrokeRate(d), half = 0.5 * cyl_.stroke_m;
+  const double penetration_m = x > half ? x - half : (x < -half ? x + half : 0.0);
+  if (penetration_m == 0.0) return {};
+  // Kelvin–Voigt stop on the joint's effective inertia of this step (docs/hydraulics.md "End
+  // stops"): the spring explicit, the damper implicit. It pushes, never pulls the piston back in
+  // as it leaves.
+  const double m_eff = 1.0 / JointInverseInertia(m, d, dof_adr_);
+  const double c = end_stop_damping_ > 0.0
+                       ? end_stop_damping_
+                       : 2.0 * end_stop_damping_ratio_ * std::sqrt(end_stop_stiffness_ * m_eff);
+  const double F = -end_stop_stiffness_ * penetration_m - c * v;
+  EndStopForce stop;
+  stop.force_N = x > 0 ? std::min(0.0, F) : std::max(0.0, F);
+  if (stop.force_N == 0.0) return stop;
+  stop.damping_N_s_per_m = c;
+  // Should the inertia fall during the run below what the explicit spring can carry (ω·dt ≥ 2
+  // is unstable), the spring goes implicit too for that step: −k·(δ + h·v⁺).
+  const double h = m->opt.timestep;
+  if (end_stop_stiffness_ * h * h / m_eff > kMaxExplicitSpringPhase * kMaxExplicitSpringPhase)
+    stop.damping_N_s_per_m += end_stop_stiffness_ * h;
+  return stop;
+}
+
+// (end stop, ẋ_p) => the slope −∂F/∂v that the master integrates implicitly.
+double CylinderInstance::StiffSlope_N_s_per_m(const EndStopForce& stop, double v_m_per_s) const {
+  const double friction = friction_enabled_ ? FrictionSlope_N_s_per_m(v_m_per_s, friction_) : 0.0;
+  return friction + stop.damping_N_s_per_m;
 }
 
 // (stroke at t = 0, the joint's effective inertia 1/(M⁻¹)_jj, dt) => "" or why dt is too

@@ -109,6 +109,26 @@ std::vector<FmuVariable> FmuVariables(const Scenario& scenario, const Simulation
            "true: the vessel follows the vessel_in inputs; false: the scenario's sea and RAO", 0);
   external.type = FmuType::kBoolean;
   out.push_back(external);
+  FmuVariable mode = Real("ahc_mode", vr::kAhcMode, C::kInput, V::kDiscrete, "",
+                          "0: cylinder locked (spool centred, blocking valves closed), "
+                          "1: heave compensation active",
+                          kModeActive);
+  mode.type = FmuType::kInteger;
+  out.push_back(mode);
+  out.push_back(Real("heave_setpoint", vr::kHeaveSetpoint, C::kInput, V::kContinuous, "m",
+                     "payload height above its compensated position (controller reference "
+                     "offset), held over a communication step"));
+  out.push_back(Real("winch.payout_speed", vr::kPayoutSpeed, C::kInput, V::kContinuous, "m/s",
+                     "winch payout speed added to the scenario's (> 0 pays out; full crane)"));
+  FmuVariable external_mru =
+      Real("external_mru", vr::kExternalMru, C::kParameter, V::kFixed, "",
+           "true: the controller receives the mru_in inputs instead of the sensor layer's MRU", 0);
+  external_mru.type = FmuType::kBoolean;
+  out.push_back(external_mru);
+  for (unsigned i = 0; i < 9; ++i)
+    out.push_back(Real(std::string("mru_in.") + kMruChannels[i].name, vr::kMruIn + i, C::kInput,
+                       V::kContinuous, kMruChannels[i].unit,
+                       "measured MRU channel, used when external_mru (held over a step)"));
 
   const char* axes[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
@@ -138,6 +158,12 @@ std::vector<FmuVariable> FmuVariables(const Scenario& scenario, const Simulation
                      "supply pressure times supply flow"));
   out.push_back(Real("crane_tip.heave", vr::kTipHeave, C::kOutput, V::kContinuous, "m",
                      "true crane-tip height (1-DOF model: the vessel heave)"));
+  out.push_back(Real("line.length", vr::kLineLength, C::kOutput, V::kContinuous, "m",
+                     "hoist-line unstretched length at the end of the step leaving t"));
+  for (unsigned i = 0; i < 9; ++i)
+    out.push_back(Real(std::string("mru_out.") + kMruChannels[i].name, vr::kMruOut + i, C::kOutput,
+                       V::kContinuous, kMruChannels[i].unit,
+                       "MRU channel the controller received (sensor layer's, or mru_in)"));
   AddVesselTriple(&out, "vessel_out", vr::kVesselPositionOut, vr::kVesselVelocityOut,
                   vr::kVesselAccelerationOut, C::kOutput, "vessel motion the step used:");
   FmuVariable fault = Real("fault_state", vr::kFaultState, C::kOutput, V::kDiscrete, "",
@@ -167,7 +193,11 @@ double FmuRealOutput(unsigned value_reference, const StepRecord& r, const Simula
     return r.vessel_qd[v - vr::kVesselVelocityOut];
   if (v >= vr::kVesselAccelerationOut && v < vr::kVesselAccelerationOut + 6)
     return r.vessel_acceleration[v - vr::kVesselAccelerationOut];
+  if (v >= vr::kMruOut && v < vr::kMruOut + 9)
+    return r.measured.*kMruChannels[v - vr::kMruOut].field;
   switch (v) {
+    case vr::kLineLength:
+      return r.line.unstretched_length_m;
     case vr::kLineTension:
       return r.line.tension_top_N;
     case vr::kStroke:

@@ -37,15 +37,43 @@ namespace fmu_vr {
 // yaw), then the compensation switch. The fixed Boolean parameter selects their use.
 inline constexpr unsigned kVesselPosition = 1, kVesselVelocity = 7, kVesselAcceleration = 13;
 inline constexpr unsigned kCompensationEnabled = 19, kExternalVessel = 20;
+// Integer input: kModeLocked or kModeActive.
+inline constexpr unsigned kAhcMode = 21;
+inline constexpr unsigned kHeaveSetpoint = 22, kPayoutSpeed = 23;
+// Fixed Boolean parameter selecting the nine MRU inputs from kMruIn on (kMruChannels order)
+// instead of the sensor layer's MRU.
+inline constexpr unsigned kExternalMru = 24, kMruIn = 25;
 // Outputs.
 inline constexpr unsigned kPayloadPosition = 100, kPayloadVelocity = 103, kLineTension = 106,
                           kForceOnVessel = 107, kStroke = 110, kStrokeRate = 111, kPistonP = 112,
                           kRodP = 113, kSpool = 114, kSpoolCommand = 115, kHydraulicPower = 116,
                           kTipHeave = 117, kVesselPositionOut = 120, kVesselVelocityOut = 126,
-                          kVesselAccelerationOut = 132;
+                          kVesselAccelerationOut = 132, kLineLength = 118, kMruOut = 140;
 inline constexpr unsigned kFaultState = 200;  // Integer output, bits in docs/fmi.md
 inline constexpr unsigned kFirstParameter = 300;
 }  // namespace fmu_vr
+
+// ahc_mode values: 0 locks the cylinder (spool centred, blocking valves closed), 1 runs the
+// controller.
+inline constexpr int kModeLocked = 0, kModeActive = 1;
+
+// The MRU channels of the mru_in / mru_out variables, in value-reference order.
+struct FmuMruChannel {
+  const char* name;
+  const char* unit;
+  double Measurements::*field;
+};
+inline constexpr FmuMruChannel kMruChannels[9] = {
+    {"heave", "m", &Measurements::heave_m},
+    {"heave_rate", "m/s", &Measurements::heave_rate_m_per_s},
+    {"heave_acceleration", "m/s2", &Measurements::heave_accel_m_per_s2},
+    {"roll", "rad", &Measurements::roll_rad},
+    {"pitch", "rad", &Measurements::pitch_rad},
+    {"roll_rate", "rad/s", &Measurements::roll_rate_rad_per_s},
+    {"pitch_rate", "rad/s", &Measurements::pitch_rate_rad_per_s},
+    {"roll_acceleration", "rad/s2", &Measurements::roll_accel_rad_per_s2},
+    {"pitch_acceleration", "rad/s2", &Measurements::pitch_accel_rad_per_s2},
+};
 
 // Fault-state bits of fmu_vr::kFaultState.
 inline constexpr int kFaultBlockingValveClosed = 1, kFaultLineSlack = 2, kFaultLineSnap = 4,

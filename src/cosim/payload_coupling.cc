@@ -118,7 +118,7 @@ std::string PayloadCoupling::TimestepProblem(const mjModel* m, mjData* d, double
 }
 
 CouplingReport PayloadCoupling::Apply(const mjModel* m, mjData* d, double t,
-                                      std::span<double> state) const {
+                                      std::span<double> state, double extra_payout_m_per_s) const {
   LineEnds ends{};
   SiteState(m, d, rod_site_, ends.a_pos_m, ends.a_vel_m_per_s);
   SiteState(m, d, lift_site_, ends.b_pos_m, ends.b_vel_m_per_s);
@@ -128,6 +128,7 @@ CouplingReport PayloadCoupling::Apply(const mjModel* m, mjData* d, double t,
     ends.payout_speed_m_per_s =
         config_.payout_speed_m_per_s * (ramp_s > 0.0 ? std::clamp(edge_s / ramp_s, 0.0, 1.0) : 1.0);
   }
+  ends.payout_speed_m_per_s += extra_payout_m_per_s;
   const LineStepResult r = line_.Advance(ends, m->opt.timestep, state.first(line_.state_size()));
   if (r.non_finite) throw ConfigError("hoist line: non-finite state");
   // The step-mean force: the impulse the line passed over the step, applied at each end

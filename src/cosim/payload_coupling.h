@@ -53,7 +53,9 @@ class PayloadCoupling {
   // payload hanging at rest below the rod end, as Reset places it.
   double StaticTension_N(const mjModel* m, const mjData* d) const;
   // Between mj_step1 and mj_step2: (site states at t) => line and wave loads in qfrc_applied.
-  CouplingReport Apply(const mjModel* m, mjData* d, double t_s, std::span<double> state) const;
+  // extra_payout_m_per_s (a co-simulation master's winch input) adds to the scheduled payout.
+  CouplingReport Apply(const mjModel* m, mjData* d, double t_s, std::span<double> state,
+                       double extra_payout_m_per_s = 0.0) const;
   // After mj_step2: stores the payload's acceleration for the lagged added-mass term.
   void AfterStep(const mjModel* m, const mjData* d, std::span<double> state) const;
   int payload_body() const { return payload_body_; }

@@ -498,6 +498,18 @@ PlantTruth Simulation::MruTruthWithPlant(const mjData* d, const VesselState& ves
   return truth;
 }
 
+void ReplaceMruChannels(const Measurements& mru, Measurements* meas) {
+  meas->heave_m = mru.heave_m;
+  meas->heave_rate_m_per_s = mru.heave_rate_m_per_s;
+  meas->heave_accel_m_per_s2 = mru.heave_accel_m_per_s2;
+  meas->roll_rad = mru.roll_rad;
+  meas->pitch_rad = mru.pitch_rad;
+  meas->roll_rate_rad_per_s = mru.roll_rate_rad_per_s;
+  meas->pitch_rate_rad_per_s = mru.pitch_rate_rad_per_s;
+  meas->roll_accel_rad_per_s2 = mru.roll_accel_rad_per_s2;
+  meas->pitch_accel_rad_per_s2 = mru.pitch_accel_rad_per_s2;
+}
+
 void Simulation::ExternalVesselTargets(const StepInputs& in, double* q, double* qd, double* qacc,
                                        VesselState* vessel) const {
   if (!config_.crane) {
@@ -585,18 +597,25 @@ void Simulation::Step(mjData* d, StepRecord* record, const StepInputs* inputs) c
   const PlantTruth truth = MruTruthWithPlant(d, vessel);
   std::span<double> sensor_state{d->userdata + sensor_adr_,
                                  static_cast<std::size_t>(sensors_->state_size())};
-  const Measurements meas = sensors_->Measure(k, truth, sensor_state);
+  Measurements meas = sensors_->Measure(k, truth, sensor_state);
+  if (inputs && inputs->external_mru) ReplaceMruChannels(inputs->mru, &meas);
   std::span<double> ctrl_state{d->userdata + controller_adr_,
                                static_cast<std::size_t>(config_.controller->state_size())};
   mjtNum& command = d->userdata[command_adr_];
   if (k == 0) config_.controller->Reset(meas, ctrl_state);
   const bool sampled = k % controller_period_steps_ == 0;
   if (sampled) {
-    command = config_.controller->Command(meas, ctrl_state, controller_period_steps_ * dt);
-    if (inputs && !inputs->compensation_enabled) command = 0.0;
+    Measurements reference = meas;
+    // Stroke extension pays line out, and controllers track x_d = stroke0 + heave − heave0:
+    // lowering the heave they see by the set-point raises the payload by it.
+    if (inputs) reference.heave_m -= inputs->heave_setpoint_m;
+    command = config_.controller->Command(reference, ctrl_state, controller_period_steps_ * dt);
+    const bool locked = inputs && inputs->lock_cylinder;
+    if (inputs && (!inputs->compensation_enabled || locked)) command = 0.0;
     // The controller's fail-safe output, where the plant has blocking valves.
     if (blocking_adr_ >= 0)
-      d->userdata[blocking_adr_] = config_.controller->BlockingValveClosed(ctrl_state) ? 1.0 : 0.0;
+      d->userdata[blocking_adr_] =
+          locked || config_.controller->BlockingValveClosed(ctrl_state) ? 1.0 : 0.0;
   }
 
   if (record) {
@@ -637,7 +656,8 @@ void Simulation::Step(mjData* d, StepRecord* record, const StepInputs* inputs) c
 
   for (const auto& p : plugins_) p.impl->Compute(model_, d, p.State(d));
   if (coupling_) {
-    const CouplingReport rep = coupling_->Apply(model_, d, t, CouplingState(d));
+    const CouplingReport rep = coupling_->Apply(model_, d, t, CouplingState(d),
+                                                inputs ? inputs->extra_payout_m_per_s : 0.0);
     d->userdata[line_tension_adr_] = rep.tension_top_N;  // the load cell's truth next step
     if (record) record->line = rep;
   }

@@ -79,7 +79,20 @@ struct StepInputs {
   bool external_vessel = false;
   double q[6] = {}, qd[6] = {}, qacc[6] = {};
   bool compensation_enabled = true;  // false: the spool command is 0 (valve centred)
+  bool lock_cylinder = false;  // true: spool command 0 and the blocking valves (if any) closed
+  // The master's MRU reading: replaces the sensor layer's MRU channels (heave, its rate and
+  // acceleration, roll, pitch, their rates and accelerations) in what the controller receives.
+  bool external_mru = false;
+  Measurements mru;
+  // Payload height set-point above the compensated position (m, up): the controller's heave
+  // reference is shifted by it after its start (docs/fmi.md "Heave set-point").
+  double heave_setpoint_m = 0.0;
+  double extra_payout_m_per_s = 0.0;  // added to the scenario's winch payout (full crane)
 };
+
+// Copies the MRU channels (heave, roll, pitch with their rates and accelerations) of `mru`
+// into `meas`, leaving the stroke, pressure and load-cell channels.
+void ReplaceMruChannels(const Measurements& mru, Measurements* meas);
 
 class Simulation {
  public:

@@ -152,6 +152,12 @@ StepInputs FmuInstance::InputsAt(double tau_s) const {
   StepInputs in;
   in.external_vessel = values_.at(vr::kExternalVessel) != 0;
   in.compensation_enabled = values_.at(vr::kCompensationEnabled) != 0;
+  in.lock_cylinder = values_.at(vr::kAhcMode) == kModeLocked;
+  in.heave_setpoint_m = values_.at(vr::kHeaveSetpoint);
+  in.extra_payout_m_per_s = values_.at(vr::kPayoutSpeed);
+  // MRU readings are held over the step, as a sampled instrument's are.
+  in.external_mru = values_.at(vr::kExternalMru) != 0;
+  for (unsigned i = 0; i < 9; ++i) in.mru.*kMruChannels[i].field = values_.at(vr::kMruIn + i);
   // Constant acceleration from the communication point (docs/fmi.md "Input sampling"): the
   // three stay consistent (q̇ = dq/dt, q̈ = dq̇/dt) within the step.
   for (unsigned i = 0; i < 6; ++i) {
@@ -296,6 +302,10 @@ FmuStatus FmuInstance::Set(FmuType type, const unsigned* vr, std::size_t n, cons
     if (!std::isfinite(values[i]))
       return Fail(what + " (" + v->name + "): " + FormatNumber(values[i]) +
                   " refused (valid: a finite number)");
+    if (vr[i] == fmu_vr::kAhcMode && values[i] != kModeLocked && values[i] != kModeActive)
+      return Fail(what + " (" + v->name + "): " + FormatNumber(values[i]) +
+                  " refused (valid: " + std::to_string(kModeLocked) + " locked, " +
+                  std::to_string(kModeActive) + " active)");
     if (v->causality == FmuCausality::kParameter && v->variability == FmuVariability::kFixed &&
         phase_ == Phase::kStepping)
       return Fail(what + " (" + v->name +

@@ -12,6 +12,10 @@ FMU, parses modelDescription.xml, dlopens binaries/linux64/<modelIdentifier>.so 
     communication steps of dt and of 10 ms;
   - driven through its vessel inputs by another instance's vessel outputs, the payload stays
     within stated tolerances of `ahcsim run` (dt and 10 ms steps);
+  - the external MRU fed with the internal MRU's readings gives ahcsim run's trajectory (bit for
+    bit at h = dt, within a band at 10 ms), and a heave bias shifts the payload down by it;
+  - the heave set-point raises the payload by it, the winch payout speed lengthens the line by
+    v·t, ahc_mode 0 locks the stroke and the payload follows the crane tip;
   - get/set FMU state and serialize/deserialize roll back exactly;
   - bad calls return fmi2Error with a logged message;
   - two instances stepping side by side give what one alone gives.
@@ -144,20 +148,27 @@ def vrs(refs):
 class Slave:
     """One instance, driven in the standard's order (FMI 2.0 §4.2.4)."""
 
-    def __init__(self, lib, md, name, params=None, booleans=None):
+    def __init__(self, lib, md, name, params=None, booleans=None, integers=None,
+                 stop=DURATION_S):
         self.lib, self.md = lib, md
         self.c = lib.fmi2Instantiate(name.encode(), CO_SIMULATION, md["guid"].encode(),
                                      md["resources_uri"].encode(), C.byref(CALLBACKS), 0, 0)
         assert self.c, f"fmi2Instantiate {name} failed: {log[-3:]}"
-        assert lib.fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 1, DURATION_S) == OK
+        assert lib.fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 1, stop) == OK
         assert lib.fmi2EnterInitializationMode(self.c) == OK
         for vr, value in (params or {}).items():
             assert self.set_real([vr], [value]) == OK
         for vr, value in (booleans or {}).items():
             v = (C.c_int * 1)(value)
             assert lib.fmi2SetBoolean(self.c, vrs([vr]), 1, v) == OK
+        for vr, value in (integers or {}).items():
+            assert self.set_integer([vr], [value]) == OK
         assert lib.fmi2ExitInitializationMode(self.c) == OK
         self.t = 0.0
+
+    def set_integer(self, refs, values):
+        return self.lib.fmi2SetInteger(self.c, vrs(refs), len(refs),
+                                       (C.c_int * len(values))(*values))
 
     def get_real(self, refs):
         out = (C.c_double * len(refs))()
@@ -239,6 +250,148 @@ def read_run_timeseries(path):
     return [float(r["time"]) for r in rows], [float(r["payload_z_m"]) for r in rows]
 
 
+MRU_CHANNELS = ("heave", "heave_rate", "heave_acceleration", "roll", "pitch", "roll_rate",
+                "pitch_rate", "roll_acceleration", "pitch_acceleration")
+
+
+def check_mru_inputs(lib, md, run_z, mru, n_steps, every):
+    """External MRU: the internal MRU's own readings give ahcsim run's trajectory; a bias shifts
+    the payload by minus the bias (the controller pays out line for a tip it sees higher)."""
+    v = md["variables"]
+    dt = md["step"]
+    z_ref = v["payload.position.z"]["vr"]
+    mru_in = [v[f"mru_in.{c}"]["vr"] for c in MRU_CHANNELS]
+    mru_out = [v[f"mru_out.{c}"]["vr"] for c in MRU_CHANNELS]
+    check(all(v[f"mru_in.{c}"]["causality"] == "input" for c in MRU_CHANNELS) and
+          v["external_mru"]["variability"] == "fixed" and v["mru_in.heave"]["unit"] == "m",
+          "mru_in.* are inputs with units, external_mru a fixed parameter")
+    ext = {v["external_mru"]["vr"]: 1}
+    e = Slave(lib, md, "mru_dt", booleans=ext)
+    z = []
+    for k in range(n_steps):
+        assert e.set_real(mru_in, mru[k]) == OK
+        z.append(e.get_real([z_ref])[0])
+        e.step(dt)
+    e.free()
+    check(z == run_z[:n_steps], "external MRU = internal MRU, h = dt: payload z bit-identical "
+          f"to ahcsim run (max diff {max(abs(a - b) for a, b in zip(z, run_z)):.3e} m)")
+    # h = 10 ms over LONG_S: the internal run's MRU readings at the communication points.
+    n_long = round(LONG_S / dt)
+    internal = Slave(lib, md, "mru_internal", stop=LONG_S)
+    rows = []
+    for k in range(0, n_long, every):
+        rows.append(internal.get_real([z_ref] + mru_out))
+        internal.step(every * dt)
+    internal.free()
+    bias, bias_from = 0.05, round(0.5 / dt)
+
+    def external(label, offset):
+        e = Slave(lib, md, label, booleans=ext, stop=LONG_S)
+        z = []
+        for k, row in zip(range(0, n_long, every), rows):
+            reading = list(row[1:])
+            if k >= bias_from:
+                reading[0] += offset
+            assert e.set_real(mru_in, reading) == OK
+            z.append(e.get_real([z_ref])[0])
+            e.step(every * dt)
+        e.free()
+        return z
+
+    same = external("mru_10ms", 0.0)
+    worst = max(abs(a - r[0]) for a, r in zip(same, rows))
+    print(f"external MRU = internal: max |z - z_internal| = {worst:.3e} m (h = 10 ms, {LONG_S} s)")
+    # Held for 10 ms, the MRU reading lags the truth by up to |heave rate|·h = 1.9 cm at the end
+    # of a step; the controller follows the lagging reference. Measured 8.8e-3 m over 6 s on
+    # 2026-12-22; the band is five times that.
+    check(worst < MRU_TOL_10MS_M, f"external MRU, h = 10 ms: {worst:.3e} m < {MRU_TOL_10MS_M} m")
+    # A heave bias from t = 0.5 s on (a bias present at t = 0 becomes the controller's heave
+    # origin): the payload settles `bias` lower.
+    shift = external("mru_biased", bias)[-1] - same[-1]
+    print(f"MRU heave bias {bias} m from 0.5 s: payload shift at {LONG_S} s = {shift:.5f} m")
+    check(abs(shift + bias) < SHIFT_TOL * bias,
+          f"a biased MRU shifts the payload by -{bias} m: {shift:.5f} m")
+
+
+def check_setpoint_payout_mode(lib, md):
+    """The heave set-point, the winch payout speed and ahc_mode, each against a baseline run of
+    LONG_S at 10 ms communication steps."""
+    v = md["variables"]
+    dt = md["step"]
+    vr = lambda name: v[name]["vr"]
+    refs = [vr(n) for n in ("payload.position.z", "cylinder.stroke", "crane_tip.heave",
+                            "line.length")]
+    for name, causality, unit in (("heave_setpoint", "input", "m"),
+                                  ("winch.payout_speed", "input", "m/s"),
+                                  ("ahc_mode", "input", None)):
+        check(v[name]["causality"] == causality and v[name]["unit"] == unit,
+              f"{name}: {causality}, unit {unit}")
+    check(v["ahc_mode"]["type"] == "Integer" and v["ahc_mode"]["start"] == "1" and
+          v["ahc_mode"]["variability"] == "discrete",
+          "ahc_mode is a discrete Integer starting at 1 (active)")
+    every = round(0.01 / dt)
+    points = round(LONG_S / dt) // every
+
+    def trajectory(name, reals=None, at=None):
+        s = Slave(lib, md, name, stop=LONG_S)
+        if reals:
+            assert s.set_real(list(reals), list(reals.values())) == OK
+        rows = []
+        for j in range(points):
+            if at and j == at[0]:
+                at[1](s)
+            rows.append(s.get_real(refs))
+            s.step(every * dt)
+        rows.append(s.get_real(refs))
+        s.free()
+        return rows
+
+    base = trajectory("base")
+    # Set-point from t = 0: the payload rises by the offset once the controller has tracked it
+    # (measured 0.1004 m at 6 s on 2026-12-22; the payload's bounce on the line decays slowly).
+    offset = 0.1
+    rise = trajectory("setpoint", reals={vr("heave_setpoint"): offset})[-1][0] - base[-1][0]
+    print(f"heave_setpoint {offset} m: payload rise at {LONG_S} s = {rise:.5f} m")
+    check(abs(rise - offset) < SHIFT_TOL * offset,
+          f"set-point {offset} m raises the payload by it: {rise:.5f} m")
+    # Payout: the line's unstretched length grows by v·t to rounding; the payload sinks by about
+    # as much (measured 1.2013 m for 1.2 m; the rest is the line's stretch oscillation).
+    speed = 0.2
+    po = trajectory("payout", reals={vr("winch.payout_speed"): speed})
+    grown = (po[-1][3] - po[0][3]) - (base[-1][3] - base[0][3])
+    check(abs(grown - speed * LONG_S) < 1e-9,
+          f"payout {speed} m/s for {LONG_S} s lengthens the line by v·t: {grown!r} m")
+    sink = base[-1][0] - po[-1][0]
+    print(f"payout {speed} m/s: line +{grown:.9f} m, payload sinks {sink:.5f} m")
+    check(abs(sink - speed * LONG_S) < SHIFT_TOL * speed * LONG_S,
+          f"the payload sinks by about v·t: {sink:.5f} m")
+    # Locked from 2.5 s on (the tip at its crest, at rest: no locking shock): the stroke holds
+    # and the payload follows the crane tip down; before the switch, the active run.
+    j_lock = round(2.5 / (every * dt))
+    n_log = []
+
+    def lock(s):
+        n_log.append(len(log))
+        check(s.set_integer([vr("ahc_mode")], [2]) == ERROR and len(log) > n_log[0] and
+              "ahc_mode" in log[-1][3], "ahc_mode 2 is refused with a logged message")
+        assert s.set_integer([vr("ahc_mode")], [0]) == OK
+
+    locked = trajectory("locked", at=(j_lock, lock))
+    check(locked[:j_lock] == base[:j_lock], "before ahc_mode 0: the active run exactly")
+    after = [r[1] for r in locked[j_lock:]]
+    active = [r[1] for r in base[j_lock:]]
+    tip = locked[-1][2] - locked[j_lock][2]
+    follow = locked[-1][0] - locked[j_lock][0]
+    print(f"ahc_mode 0 from 2.5 s: stroke range {max(after) - min(after):.4f} m (active "
+          f"{max(active) - min(active):.4f} m), tip {tip:.4f} m, payload {follow:.4f} m")
+    # The held stroke moves only by the oil's compression under the changing line load:
+    # measured 0.078 m while the tip falls 4.76 m.
+    check(max(after) - min(after) < LOCK_STROKE_TOL_M,
+          f"locked: the stroke holds within {LOCK_STROKE_TOL_M} m")
+    check(abs(follow - tip) < SHIFT_TOL * abs(tip),
+          f"locked: the payload follows the tip ({follow:.4f} vs {tip:.4f} m)")
+
+
 def main():
     ahcsim = os.path.abspath(sys.argv[1])
     tmp = tempfile.mkdtemp(prefix="ahcsim_fmu_test_")
@@ -317,11 +470,14 @@ def main():
     vessel_names = [f"vessel_out.{q}.{d}" for q in ("position", "velocity", "acceleration")
                     for d in ("surge", "sway", "heave", "roll", "pitch", "yaw")]
     vessel_out = [vr(n) for n in vessel_names]
-    z_dt, vessel = [], []
+    mru_names = [f"mru_out.{c}" for c in MRU_CHANNELS]
+    mru_out = [vr(n) for n in mru_names]
+    z_dt, vessel, mru = [], [], []
     for k in range(n_steps):
-        out = a.get_real([z_ref] + vessel_out)
+        out = a.get_real([z_ref] + vessel_out + mru_out)
         z_dt.append(out[0])
-        vessel.append(out[1:])
+        vessel.append(out[1:19])
+        mru.append(out[19:])
         a.step(dt)
     a.free()
     mismatch = [k for k in range(n_steps) if z_dt[k] != run_z[k]]
@@ -359,6 +515,9 @@ def main():
     check(worst["dt"] < EXT_TOL_DT_M, f"external, h = dt: {worst['dt']} m < {EXT_TOL_DT_M} m")
     check(worst["10ms"] < EXT_TOL_10MS_M,
           f"external, h = 10 ms: {worst['10ms']} m < {EXT_TOL_10MS_M} m")
+
+    check_mru_inputs(lib, md, run_z, mru, n_steps, every)
+    check_setpoint_payout_mode(lib, md)
 
     # 3. Get/set state and serialize/deserialize roll back exactly.
     s = Slave(lib, md, "rollback")
@@ -482,6 +641,10 @@ def main():
     return 1 if failures else 0
 
 
+LONG_S = 6.0  # the set-point, payout, lock and MRU-bias checks: long enough to settle
+MRU_TOL_10MS_M = 0.044
+SHIFT_TOL = 0.03  # of the expected shift; the measured departures are 0.1 % to 0.4 %
+LOCK_STROKE_TOL_M = 0.12
 EXT_TOL_DT_M = 5e-6
 EXT_TOL_10MS_M = 3e-3
 

@@ -8,11 +8,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -116,5 +118,179 @@ TEST(MonteCarloSet, CutDownRealisticSineHoldsItsMeasuredPercentiles) {
   EXPECT_FALSE(a["flow"].is_null());
   fs::remove_all(dir);
 }
+
+// ---------------------------------------------------------------------------------------------
+// The fault supervisor over the shipped Monte Carlo uncertainty sets (issue 17 part 4,
+// docs/faults.md §7.1), cut down for CI: the shipped distributions and design seeds, fewer and
+// shorter samples. Two sides of one trade:
+//   - fault-free samples raise no alarm, for every supervised controller type;
+//   - a stuck spool and a lost supply, injected at a sampled time into a sampled plant, are
+//     detected within the docs/faults.md latency bounds.
+// The full-size studies are bench/supervisor_montecarlo.sh; their numbers are in docs/faults.md.
+
+struct CutDown {
+  std::string set;   // scenarios/<set>.toml
+  std::string base;  // its base scenario
+  int count;
+  std::string extra_set;     // lines added to [set]
+  std::string extra_sample;  // lines added to [sample.keys]
+};
+
+// The shipped set with an absolute base, `count` samples and the extra lines.
+fs::path WriteSweep(const fs::path& dir, const CutDown& c) {
+  std::string text = Slurp(kSource / "scenarios" / (c.set + ".toml"));
+  Replace(&text, "base = \"" + c.base + ".toml\"",
+          "base = \"" + (kSource / "scenarios" / (c.base + ".toml")).string() + "\"");
+  Replace(&text, "count = 200", "count = " + std::to_string(c.count));
+  Replace(&text, "[set]\n", "[set]\n" + c.extra_set);
+  Replace(&text, "[sample.keys]\n", "[sample.keys]\n" + c.extra_sample);
+  fs::create_directories(dir);
+  const fs::path file = dir / (c.set + ".toml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+struct SweepCase {
+  nlohmann::json params;   // the case's parameters (sweep.json), values as text
+  nlohmann::json summary;  // its summary.json
+};
+
+// Runs the sweep; returns every case (empty on failure).
+std::vector<SweepCase> RunSweep(const fs::path& dir, const CutDown& c) {
+  const fs::path sweep = WriteSweep(dir, c);
+  const fs::path out = dir / "out";
+  const std::string cmd = std::string(AHCSIM_BINARY) + " sweep " + sweep.string() + " -j 2 -q -o " +
+                          out.string() + " 2>/dev/null";
+  const int raw = std::system(cmd.c_str());
+  EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 0) << cmd;
+  std::vector<SweepCase> cases;
+  if (!fs::exists(out / "sweep.json")) return cases;
+  const auto manifest = nlohmann::json::parse(Slurp(out / "sweep.json"));
+  for (const auto& m : manifest.at("cases")) {
+    const fs::path file = out / "cases" / (m.at("id").get<std::string>() + ".json");
+    const auto j = nlohmann::json::parse(Slurp(file));
+    EXPECT_EQ(j.at("status"), "ok") << file;
+    cases.push_back({m.at("params"), j.at("summary")});
+  }
+  return cases;
+}
+
+fs::path TempDir(const std::string& tag) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("ahcsim_supmc_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string Alarms(const nlohmann::json& summary) {
+  std::string out;
+  for (const auto& e : summary.at("events"))
+    if (e.at("type") == "fault_detected")
+      out += "\n  t = " + e.at("time_s").dump() + ": " + e.at("detail").get<std::string>();
+  return out;
+}
+
+struct FaultFree {
+  const char* set;
+  const char* base;
+  const char* controller;
+  int count;
+  double duration_s;
+};
+
+void PrintTo(const FaultFree& c, std::ostream* out) {
+  *out << c.set << "_" << c.controller;
+}
+
+class SupervisorMonteCarlo : public ::testing::TestWithParam<FaultFree> {};
+
+// Zero alarms on fault-free samples. Before the uncertainty-aware valve checks
+// (docs/faults.md §3.2) the 1-DOF sine set raised valve_not_responding on 2 of 40 PID samples
+// within 12 s, and crane_realistic_sine tripped valve_flow_mismatch at 1.59 s with PID.
+TEST_P(SupervisorMonteCarlo, FaultFreeSamplesRaiseNoAlarm) {
+  const FaultFree& c = GetParam();
+  const fs::path dir = TempDir(std::string(c.set) + "_" + c.controller);
+  const auto cases = RunSweep(dir, {c.set, c.base, c.count,
+                                    "controller.type = \"" + std::string(c.controller) +
+                                        "\"\nrun.duration_s = " + std::to_string(c.duration_s) +
+                                        "\nmetrics.settle_s = 1.0\n",
+                                    ""});
+  ASSERT_EQ(static_cast<int>(cases.size()), c.count);
+  for (const auto& [params, s] : cases) {
+    EXPECT_TRUE(s.at("complete").get<bool>());
+    EXPECT_EQ(s.at("event_counts").at("fault_detected").get<int>(), 0) << Alarms(s);
+    EXPECT_EQ(s.at("event_counts").at("safe_state").get<int>(), 0);
+  }
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    CutDown, SupervisorMonteCarlo,
+    ::testing::Values(
+        FaultFree{"montecarlo_realistic_sine", "realistic_sine", "pid", 16, 20.0},
+        FaultFree{"montecarlo_realistic_sine", "realistic_sine", "dob_ancc", 16, 20.0},
+        FaultFree{"montecarlo_realistic_sine", "realistic_sine", "dob_ancc_plus", 16, 20.0},
+        FaultFree{"montecarlo_realistic_sea_state4", "realistic_sea_state4", "pid", 12, 20.0},
+        FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "pid", 8, 15.0},
+        FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "dob_ancc", 8, 15.0}),
+    [](const ::testing::TestParamInfo<FaultFree>& p) {
+      return std::string(p.param.set).substr(11) + "_" + p.param.controller;
+    });
+
+// A fault at a sampled time (uniform 4–12 s, so at every phase of the 10 s sine) in sampled
+// plants: detected by a valve or supply detector within the docs/faults.md bound (stuck spool
+// 1.5 s, the slowest bound of tests/app/faults_test.cc; supply loss with a 1 s ramp 3.0 s).
+struct FaultCase {
+  const char* controller;
+  const char* fault;  // faults.<fault>
+  double bound_s;
+};
+
+class SupervisorFaultMonteCarlo : public ::testing::TestWithParam<FaultCase> {};
+
+void PrintTo(const FaultCase& c, std::ostream* out) {
+  *out << c.fault << "_" << c.controller;
+}
+
+TEST_P(SupervisorFaultMonteCarlo, EveryFaultIsDetectedWithinItsBound) {
+  const FaultCase& c = GetParam();
+  const std::string key = std::string("faults.") + c.fault + ".start_s";
+  const fs::path dir = TempDir(std::string(c.fault) + "_" + c.controller);
+  const auto cases = RunSweep(dir, {"montecarlo_realistic_sine", "realistic_sine", 12,
+                                    "controller.type = \"" + std::string(c.controller) +
+                                        "\"\nrun.duration_s = 16.0\nmetrics.settle_s = 1.0\n",
+                                    key + " = { dist = \"uniform\", min = 4.0, max = 12.0 }\n"});
+  ASSERT_EQ(cases.size(), 12u);
+  for (const auto& [params, s] : cases) {
+    const double start = std::stod(params.at(key).get<std::string>());
+    double detected = -1.0;
+    std::string detector;
+    for (const auto& e : s.at("events")) {
+      if (e.at("type") != "fault_detected") continue;
+      // Nothing before the fault: the first alarm is at or after it.
+      EXPECT_GE(e.at("time_s").get<double>(), start) << Alarms(s);
+      if (detected < 0.0) {
+        detected = e.at("time_s").get<double>();
+        const std::string detail = e.at("detail");
+        detector = detail.substr(0, detail.find(':'));
+      }
+    }
+    ASSERT_GE(detected, 0.0) << c.fault << " at " << start << " s: not detected";
+    const double latency = detected - start;
+    std::printf("%s %s at %.3f s: %s after %.3f s\n", c.controller, c.fault, start,
+                detector.c_str(), latency);
+    EXPECT_LE(latency, c.bound_s) << detector;
+    EXPECT_TRUE(detector.rfind("valve_", 0) == 0 || detector == "supply_lost") << detector;
+  }
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(CutDown, SupervisorFaultMonteCarlo,
+                         ::testing::Values(FaultCase{"pid", "valve_stuck", 1.5},
+                                           FaultCase{"dob_ancc_plus", "valve_stuck", 1.5},
+                                           FaultCase{"dob_ancc", "supply_loss", 3.0}),
+                         [](const ::testing::TestParamInfo<FaultCase>& p) {
+                           return std::string(p.param.fault) + "_" + p.param.controller;
+                         });
 
 }  // namespace

@@ -3,8 +3,9 @@
 // scenarios/faults/ with its fault moved past the end of the run, and the corners of the
 // operability sweep's grid run their full duration through the CLI with zero `fault_detected`
 // and `safe_state` events and the blocking valves open throughout. The list is globbed, so a
-// new scenario is checked without editing this file. Every run is shorter than ~6 s of CPU,
-// so none is shortened. docs/faults.md §7.
+// new scenario is checked without editing this file. The four realistic scenarios also run with
+// every other supervised controller type. Every run is shorter than ~6 s of CPU, so none is
+// shortened. docs/faults.md §7.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -89,6 +90,18 @@ std::vector<Case> Cases() {
     // 1e6 s is the key's upper limit, far past every run's end: the fault never acts.
     out.push_back(
         {"faults_" + TestName(f.stem().string()), f, "--set faults." + fault + ".start_s=1e6"});
+  }
+  // The realistic impairment scenarios (docs/dob-ancc-plus.md §1) with every other supervised
+  // controller type: a supervisor tuned on one controller's signals must hold for all (issue 17:
+  // crane_realistic_sine with pid tripped valve_flow_mismatch at 1.59 s, dob_ancc at 1.13 s).
+  for (const char* scenario : {"realistic_sine", "realistic_sea_state4", "crane_realistic_sine",
+                               "crane_realistic_sea_state4"}) {
+    const fs::path f = kScenarios / (std::string(scenario) + ".toml");
+    const std::string own = TextAfter(f, "[controller]", "type");
+    for (const char* type : {"pid", "dob_ancc", "dob_ancc_plus"})
+      if (own != type)
+        out.push_back(
+            {std::string(scenario) + "_" + type, f, std::string("--set controller.type=") + type});
   }
   // The operability sweep (scenarios/operability_dob_ancc_vs_pid.toml: crane_jonswap, 80 s,
   // Hs 1..6 m x Tp 6..14 s, pid and dob_ancc): its most violent corners, where the valve

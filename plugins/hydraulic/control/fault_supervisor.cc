@@ -110,7 +110,16 @@ enum Slot : int {
   kNoiseTime,        // time that mean has run (a running mean until response_noise_filter_s)
   kPrevEstimate,     // implied minus model spool position at the previous sample
   kResponseStep,     // the command step the response check currently requires
-  kTripValue,        // kNumDetectors slots: the value each detector tripped on
+  kSlowSpoolX,       // the slowest spool of the uncertainty (flow check): position, velocity,
+  kSlowSpoolV,
+  kSlowSpoolIntegral,  // and ∫ its position dt since the last new sample
+  kFlowRestart,        // 1: the flow residuals restart at the next sample in the band
+  kSlowCommandLow,     // valve response under the uncertainty: the slowest spool, low-passed,
+  kAnchorSlowCommand,  // and at the anchor;
+  kCornerLow,          // kCorners slots: the implied spool at each corner of the uncertainty,
+  kCornerAnchor = kCornerLow + 2,  // low-passed, and (kCorners slots) at the anchor
+  kCornerEnd = kCornerAnchor + 2,
+  kTripValue = kCornerEnd,  // kNumDetectors slots: the value each detector tripped on
   kSlots = kTripValue + kNumDetectors
 };
 
@@ -123,6 +132,9 @@ constexpr std::array<const char*, 9> kOwnDiagnostics = {"sup_mode",
                                                         "sup_flow_check_ratio",
                                                         "sup_valve_response_ratio",
                                                         "sup_valve_response_step"};
+
+// The ends of the β uncertainty at which the response check also evaluates the implied spool.
+constexpr int kCorners = 2;
 
 // Half a sample of slack when comparing accumulated times with a window.
 constexpr double kTimeSlack = 0.5;
@@ -172,6 +184,20 @@ void Validate(const FaultSupervisorConfig& c) {
         ": must be finite and above pressure_min_Pa = " + FormatNumber(c.pressure_min_Pa));
   RequirePositive("flow_residual_m_per_s", c.flow_residual_m_per_s);
   RequirePositive("flow_filter_s", c.flow_filter_s);
+  RequirePositive("flow_spool_min_frequency_Hz", c.flow_spool_min_frequency_Hz);
+  RequirePositive("beta_min_fraction", c.beta_min_fraction);
+  if (!(std::isfinite(c.supply_pressure_fraction) && c.supply_pressure_fraction >= 0.0 &&
+        c.supply_pressure_fraction < 1.0))
+    throw std::invalid_argument(
+        "supply_pressure_fraction = " + FormatNumber(c.supply_pressure_fraction) +
+        ": must be finite, >= 0 and < 1");
+  if (!(std::isfinite(c.end_stop_margin_m) && c.end_stop_margin_m >= 0.0))
+    throw std::invalid_argument("end_stop_margin_m = " + FormatNumber(c.end_stop_margin_m) +
+                                ": must be finite and >= 0");
+  if (!(std::isfinite(c.beta_max_fraction) && c.beta_max_fraction >= c.beta_min_fraction))
+    throw std::invalid_argument(
+        "beta_max_fraction = " + FormatNumber(c.beta_max_fraction) +
+        ": must be finite and >= beta_min_fraction = " + FormatNumber(c.beta_min_fraction));
   RequirePositive("response_window_s", c.response_window_s);
   RequirePositive("response_command_step", c.response_command_step);
   RequirePositive("response_filter_s", c.response_filter_s);
@@ -211,7 +237,8 @@ class FaultSupervisor final : public Controller {
       : inner_(std::move(inner)),
         c_(c),
         inner_size_(inner_->state_size()),
-        spool_omega_rad_per_s_(2.0 * M_PI * c.spool_natural_frequency_Hz) {
+        spool_omega_rad_per_s_(2.0 * M_PI * c.spool_natural_frequency_Hz),
+        slow_spool_omega_rad_per_s_(2.0 * M_PI * c.flow_spool_min_frequency_Hz) {
     for (const char* n : inner_->DiagnosticNames()) diagnostic_names_.push_back(n);
     inner_diagnostics_ = diagnostic_names_.size();
     diagnostic_names_.insert(diagnostic_names_.end(), kOwnDiagnostics.begin(),
@@ -364,6 +391,12 @@ class FaultSupervisor final : public Controller {
     s[kTripValue + d] = std::isfinite(value) ? value : 0.0;
   }
 
+  // Within end_stop_margin_m of a stroke end the stop, not the valve, may hold the cylinder
+  // (the nominal model has no stop): the valve, supply and stroke-stale checks pause there.
+  bool AtEndStop(double stroke_m) const {
+    return std::abs(stroke_m) > 0.5 * c_.nominal.stroke_m - c_.end_stop_margin_m;
+  }
+
   struct Finiteness {
     bool mru, stroke, pressure;
   };
@@ -478,6 +511,10 @@ class FaultSupervisor final : public Controller {
     } else {
       s[kSpoolIntegral] += s[kCommand] * dt;
     }
+    const double slow_before = s[kSlowSpoolX];
+    AdvanceSpool(slow_spool_omega_rad_per_s_, c_.spool_damping_ratio, s[kCommand], dt,
+                 &s[kSlowSpoolX], &s[kSlowSpoolV]);
+    s[kSlowSpoolIntegral] += 0.5 * (slow_before + s[kSlowSpoolX]) * dt;
     s[kCommandIntegral] += s[kCommand] * dt;
     s[kSinceSample] += dt;
     const bool new_sample = y.P_i_Pa != s[kPrevPi] || y.P_o_Pa != s[kPrevPo] ||
@@ -490,7 +527,8 @@ class FaultSupervisor final : public Controller {
     // The response check judges slow steps, where the model's lag is the honest comparison.
     const double u = s[kCommandIntegral] / T;
     const double u_spool = s[kSpoolIntegral] / T;
-    s[kSpoolIntegral] = s[kCommandIntegral] = s[kSinceSample] = 0.0;
+    const double u_slow = s[kSlowSpoolIntegral] / T;
+    s[kSpoolIntegral] = s[kCommandIntegral] = s[kSlowSpoolIntegral] = s[kSinceSample] = 0.0;
     const double half = 0.5 * n.stroke_m;
     const double x = std::clamp(y.stroke_m, -half, half);
     const double V_i = n.V_i_dead_m3 + n.A_i_m2 * (half + x);
@@ -500,28 +538,69 @@ class FaultSupervisor final : public Controller {
     const double dPi = (y.P_i_Pa - s[kPrevPi]) / T, dPo = (y.P_o_Pa - s[kPrevPo]) / T;
     // Orifice pressure drops (docs/benchmark.md (B5)): x_v >= 0 feeds i from supply and drains o to
     // tank; x_v < 0 the reverse.
-    const auto drop_i = [&](double x_v) { return x_v >= 0.0 ? n.P_s_Pa - P_i : P_i - n.P_t_Pa; };
-    const auto drop_o = [&](double x_v) { return x_v >= 0.0 ? P_o - n.P_t_Pa : n.P_s_Pa - P_o; };
+    const auto drop_i = [&](double x_v, double P_s) {
+      return x_v >= 0.0 ? P_s - P_i : P_i - n.P_t_Pa;
+    };
+    const auto drop_o = [&](double x_v, double P_s) {
+      return x_v >= 0.0 ? P_o - n.P_t_Pa : P_s - P_o;
+    };
     // Continuity (docs/benchmark.md (B4)): A_i ẋ_p = Q_i − Q_leak − (V_i/β) Ṗ_i,
     //                          A_o ẋ_p = Q_o − Q_leak + (V_o/β) Ṗ_o.
-    const double v_i =
-        (n.k_v * u * SignedRoot(drop_i(u)) - Q_leak - V_i / n.beta_Pa * dPi) / n.A_i_m2;
-    const double v_o =
-        (n.k_v * u * SignedRoot(drop_o(u)) - Q_leak + V_o / n.beta_Pa * dPo) / n.A_o_m2;
+    const double beta_soft = c_.beta_min_fraction * n.beta_Pa;
+    const double beta_stiff = c_.beta_max_fraction * n.beta_Pa;
+    const double P_s_low = (1.0 - c_.supply_pressure_fraction) * n.P_s_Pa;
+    const double P_s_high = (1.0 + c_.supply_pressure_fraction) * n.P_s_Pa;
+    const auto rate_i = [&](double x_v, double beta, double P_s) {
+      return (n.k_v * x_v * SignedRoot(drop_i(x_v, P_s)) - Q_leak - V_i / beta * dPi) / n.A_i_m2;
+    };
+    const auto rate_o = [&](double x_v, double beta, double P_s) {
+      return (n.k_v * x_v * SignedRoot(drop_o(x_v, P_s)) - Q_leak + V_o / beta * dPo) / n.A_o_m2;
+    };
+    const double v_i = rate_i(u, n.beta_Pa, n.P_s_Pa), v_o = rate_o(u, n.beta_Pa, n.P_s_Pa);
     s[kPredictedRate] = 0.5 * (v_i + v_o);
     const bool in_band = std::min(y.P_i_Pa, y.P_o_Pa) > c_.flow_check_min_Pa &&
-                         std::max(y.P_i_Pa, y.P_o_Pa) < c_.flow_check_max_Pa;
+                         std::max(y.P_i_Pa, y.P_o_Pa) < c_.flow_check_max_Pa &&
+                         !AtEndStop(y.stroke_m);
     if (!in_band) {
       s[kAnchorTime] = -1.0;   // no comparison across a pause,
       s[kResponseAge] = -1.0;  // and the response filters restart after it
+      s[kFlowRestart] = 1.0;   // nor does the flow residual carry a relief or makeup stretch
       return s[kPredictedRate];
     }
+    if (s[kFlowRestart] != 0.0) {
+      s[kFlowResidualI] = s[kFlowResidualO] = s[kFlowModelI] = s[kFlowModelO] = 0.0;
+      s[kFlowRestart] = 0.0;
+    }
 
+    // The spool position is known only within the span of the spools the uncertainty allows:
+    // an ideal one (the command), the datasheet's, and the slowest (flow_spool_min_frequency_Hz);
+    // the bulk modulus within [beta_min_fraction, beta_max_fraction]·β, the supply pressure
+    // within ±supply_pressure_fraction. Each chamber's rate increases with x_v, is linear in
+    // 1/β and monotonic in P_s, so the rates the model allows form the interval spanned by the
+    // eight corners, and the residual is the measured rate's distance from it.
+    const double x_lo = std::min({u, u_spool, u_slow}), x_hi = std::max({u, u_spool, u_slow});
+    const auto span = [&](const auto& rate) {
+      double lo = rate(x_lo, beta_soft, P_s_low), hi = lo;
+      for (double x_v : {x_lo, x_hi})
+        for (double beta : {beta_soft, beta_stiff})
+          for (double P_s : {P_s_low, P_s_high}) {
+            lo = std::min(lo, rate(x_v, beta, P_s));
+            hi = std::max(hi, rate(x_v, beta, P_s));
+          }
+      return std::pair{lo, hi};
+    };
+    const auto [lo_i, hi_i] = span(rate_i);
+    const auto [lo_o, hi_o] = span(rate_o);
+    const double vm = y.stroke_rate_m_per_s;
+    const double near_i = std::clamp(vm, lo_i, hi_i), near_o = std::clamp(vm, lo_o, hi_o);
     const double a = T / (c_.flow_filter_s + T);
-    s[kFlowResidualI] += a * ((y.stroke_rate_m_per_s - v_i) - s[kFlowResidualI]);
-    s[kFlowResidualO] += a * ((y.stroke_rate_m_per_s - v_o) - s[kFlowResidualO]);
-    s[kFlowModelI] += a * (v_i - s[kFlowModelI]);
-    s[kFlowModelO] += a * (v_o - s[kFlowModelO]);
+    // Inside the interval the residual decays geometrically toward 0: flushed below 1e-12 m/s
+    // (no physical meaning) so that it never reaches the subnormal range.
+    const auto flush = [](double r) { return std::abs(r) < 1e-12 ? 0.0 : r; };
+    s[kFlowResidualI] = flush(s[kFlowResidualI] + a * ((vm - near_i) - s[kFlowResidualI]));
+    s[kFlowResidualO] = flush(s[kFlowResidualO] + a * ((vm - near_o) - s[kFlowResidualO]));
+    s[kFlowModelI] += a * (near_i - s[kFlowModelI]);
+    s[kFlowModelO] += a * (near_o - s[kFlowModelO]);
     const double r_i = s[kFlowResidualI], r_o = s[kFlowResidualO];
     const auto threshold = [&](double model) {
       return c_.flow_residual_m_per_s + c_.flow_residual_fraction * std::abs(model);
@@ -536,13 +615,27 @@ class FaultSupervisor final : public Controller {
     // solved for x̂ in least squares, x̂ = (Q_i √Δp_i + Q_o √Δp_o) / (k_v (Δp_i + Δp_o)), so a
     // chamber whose orifice drop is near zero (its flow says nothing about the spool) weighs
     // little. Both flows carry the spool's sign.
-    const double Q_i = n.A_i_m2 * y.stroke_rate_m_per_s + Q_leak + V_i / n.beta_Pa * dPi;
-    const double Q_o = n.A_o_m2 * y.stroke_rate_m_per_s + Q_leak - V_o / n.beta_Pa * dPo;
-    const double sign = Q_i + Q_o >= 0.0 ? 1.0 : -1.0;
-    const double dp_i = std::max(0.0, drop_i(sign)), dp_o = std::max(0.0, drop_o(sign));
-    const double x_hat = (Q_i * std::sqrt(dp_i) + Q_o * std::sqrt(dp_o)) /
-                         (n.k_v * std::max(dp_i + dp_o, 0.01 * (n.P_s_Pa - n.P_t_Pa)));
-    CheckResponse(u_spool, x_hat, y.time_s, T, armed, s, newly);
+    // The supply-side orifice's drop P_s − P is uncertain by the supply pressure's tolerance;
+    // while it is within twice that tolerance its flow says nothing reliable about the spool
+    // (near saturation a 5 % P_s error halves or doubles √Δp), and it is left out.
+    const double supply_tolerance_Pa = 2.0 * c_.supply_pressure_fraction * n.P_s_Pa;
+    const auto implied_spool = [&](double beta) {
+      const double Q_i = n.A_i_m2 * y.stroke_rate_m_per_s + Q_leak + V_i / beta * dPi;
+      const double Q_o = n.A_o_m2 * y.stroke_rate_m_per_s + Q_leak - V_o / beta * dPo;
+      const double sign = Q_i + Q_o >= 0.0 ? 1.0 : -1.0;
+      double dp_i = std::max(0.0, drop_i(sign, n.P_s_Pa));
+      double dp_o = std::max(0.0, drop_o(sign, n.P_s_Pa));
+      double& supply_side = sign >= 0.0 ? dp_i : dp_o;
+      if (supply_side < supply_tolerance_Pa) supply_side = 0.0;
+      return (Q_i * std::sqrt(dp_i) + Q_o * std::sqrt(dp_o)) /
+             (n.k_v * std::max(dp_i + dp_o, 0.01 * (n.P_s_Pa - n.P_t_Pa)));
+    };
+    const SpoolSample sample{u_spool,
+                             u_slow,
+                             implied_spool(n.beta_Pa),
+                             {implied_spool(beta_soft), implied_spool(beta_stiff)}};
+
+    CheckResponse(sample, y.time_s, T, armed, s, newly);
     return s[kPredictedRate];
   }
 
@@ -553,16 +646,29 @@ class FaultSupervisor final : public Controller {
   // the anchor (a faster step is within the spool's own lag); re-anchored after each step and
   // after response_window_s without one. The required step is response_command_step or, if
   // larger, the noise gate's. No anchor before arming and while the filters settle.
-  void CheckResponse(double u, double x_hat, double t_s, double T, bool armed, std::span<double> s,
+  // One valve-response sample: the datasheet and the slowest model spool for the command, and
+  // the spool the measured flows imply at the nominal β and at both ends of its uncertainty.
+  struct SpoolSample {
+    double model, slow_model, implied;
+    std::array<double, kCorners> corners;
+  };
+
+  void CheckResponse(const SpoolSample& x, double t_s, double T, bool armed, std::span<double> s,
                      std::uint32_t* newly) const {
+    const double u = x.model, x_hat = x.implied;
     const double a = T / (c_.response_filter_s + T);
     if (s[kResponseAge] < 0.0) {
       s[kSpoolCommandLow] = u;
       s[kSpoolEstimateLow] = x_hat;
+      s[kSlowCommandLow] = x.slow_model;
+      for (int k = 0; k < kCorners; ++k) s[kCornerLow + k] = x.corners[k];
       s[kResponseAge] = 0.0;
     } else {
       s[kSpoolCommandLow] += a * (u - s[kSpoolCommandLow]);
       s[kSpoolEstimateLow] += a * (x_hat - s[kSpoolEstimateLow]);
+      s[kSlowCommandLow] += a * (x.slow_model - s[kSlowCommandLow]);
+      for (int k = 0; k < kCorners; ++k)
+        s[kCornerLow + k] += a * (x.corners[k] - s[kCornerLow + k]);
       s[kResponseAge] += T;
       // The noise is that of the residual x̂ − u: the spool's own motion, which both follow,
       // is not noise (with slow sensors it dominates x̂'s sample-to-sample change).
@@ -585,23 +691,43 @@ class FaultSupervisor final : public Controller {
     const bool stale_anchor =
         !settled || s[kAnchorTime] < 0.0 || step_time_s > c_.response_window_s;
     if (!stale_anchor && std::abs(du) >= step && step_time_s >= c_.response_min_time_s) {
-      s[kResponseRatio] = (s[kSpoolEstimateLow] - s[kAnchorEstimate]) / du;
+      s[kResponseRatio] = MostResponsiveRatio(du, s);
       if (s[kResponseRatio] < c_.response_min_ratio)
         Trip(kValveNotResponding, s[kResponseRatio], s, newly);
     }
     if (stale_anchor || std::abs(du) >= step) {
       s[kAnchorCommand] = s[kSpoolCommandLow];
       s[kAnchorEstimate] = s[kSpoolEstimateLow];
+      s[kAnchorSlowCommand] = s[kSlowCommandLow];
+      for (int k = 0; k < kCorners; ++k) s[kCornerAnchor + k] = s[kCornerLow + k];
       s[kAnchorTime] = t_s;
     }
+  }
+
+  // The ratio (implied spool's move)/(model spool's move) most favourable to the valve over the
+  // uncertainty: β nominal and at both ends, the datasheet and the slowest spool (the
+  // latter only if it has moved by at least half as much the same way: a ratio over a model
+  // that has hardly moved says nothing). A working valve must fail every combination to trip.
+  double MostResponsiveRatio(double du, std::span<const double> s) const {
+    std::array<double, kCorners + 1> moves{s[kSpoolEstimateLow] - s[kAnchorEstimate]};
+    for (int k = 0; k < kCorners; ++k) moves[k + 1] = s[kCornerLow + k] - s[kCornerAnchor + k];
+    const double du_slow = s[kSlowCommandLow] - s[kAnchorSlowCommand];
+    const bool slow_usable = du_slow * du > 0.0 && std::abs(du_slow) >= 0.5 * std::abs(du);
+    double best = moves[0] / du;
+    for (double m : moves) {
+      best = std::max(best, m / du);
+      if (slow_usable) best = std::max(best, m / du_slow);
+    }
+    return best;
   }
 
   // With the spool open, both chambers drain toward tank once the supply pressure is gone.
   void CheckSupply(const Measurements& y, std::span<double> s, double dt,
                    std::uint32_t* newly) const {
     const double highest_Pa = std::max(y.P_i_Pa, y.P_o_Pa);
-    const bool collapsed =
-        highest_Pa < c_.supply_collapse_Pa && std::abs(s[kCommand]) > c_.supply_collapse_min_spool;
+    const bool collapsed = highest_Pa < c_.supply_collapse_Pa &&
+                           std::abs(s[kCommand]) > c_.supply_collapse_min_spool &&
+                           !AtEndStop(y.stroke_m);
     s[kCollapseTime] = collapsed ? s[kCollapseTime] + dt : 0.0;
     if (s[kCollapseTime] >= c_.supply_collapse_s - kTimeSlack * dt)
       Trip(kSupplyLost, highest_Pa, s, newly);
@@ -609,7 +735,8 @@ class FaultSupervisor final : public Controller {
 
   void CheckStroke(const Measurements& y, double predicted_rate_m_per_s, double elapsed_s,
                    std::span<double> s, double dt, std::uint32_t* newly) const {
-    const bool same = y.stroke_m == s[kPrevStroke] && y.stroke_rate_m_per_s == s[kPrevStrokeRate];
+    const bool same = y.stroke_m == s[kPrevStroke] && y.stroke_rate_m_per_s == s[kPrevStrokeRate] &&
+                      !AtEndStop(y.stroke_m);
     s[kStrokeStaleTime] = same ? s[kStrokeStaleTime] + dt : 0.0;
     // The travel the valve model predicts over the unchanged stretch, signed: the pressure-rate
     // terms of the model integrate to the pressure change, so their noise does not accumulate
@@ -696,6 +823,7 @@ class FaultSupervisor final : public Controller {
   FaultSupervisorConfig c_;
   int inner_size_;
   double spool_omega_rad_per_s_;
+  double slow_spool_omega_rad_per_s_;
   std::vector<const char*> diagnostic_names_;
   std::size_t inner_diagnostics_ = 0;
 };

@@ -83,6 +83,21 @@ struct FaultSupervisorConfig {
   double spool_natural_frequency_Hz = 15.0;
   double spool_damping_ratio = 0.7;
   double flow_filter_s = 0.05;
+  // The flow check takes the spool anywhere between the command (an ideal valve) and the
+  // slowest spool the uncertainty allows (this bandwidth, the datasheet damping), the datasheet
+  // spool included: the plant's bandwidth is known only to 10–25 Hz (docs/robustness.md).
+  double flow_spool_min_frequency_Hz = 8.0;
+  // Both valve checks take the effective bulk modulus anywhere in
+  // [beta_min_fraction, beta_max_fraction]·nominal.beta_Pa (entrained air, hoses: the
+  // uncertainty set's 0.7–1.4 GPa around a nominal 1.12 GPa is 0.625–1.25).
+  double beta_min_fraction = 0.6;
+  double beta_max_fraction = 1.3;
+  // ... and the supply pressure within ±supply_pressure_fraction of nominal.P_s_Pa (a
+  // pressure-compensated pump and the line loss under flow: the uncertainty set's ±5 %).
+  double supply_pressure_fraction = 0.06;
+  // Within this of either stroke end the end stop may carry the load: the valve, supply and
+  // stroke-stale checks pause (the nominal model has no stop).
+  double end_stop_margin_m = 0.05;
   // The valve check pauses while a chamber pressure is outside this band, where the relief or
   // the anti-cavitation valves may be flowing (the nominal model has neither).
   double flow_check_min_Pa = 0.5e6;

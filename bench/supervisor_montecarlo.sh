@@ -74,17 +74,18 @@ import json, os, sys
 import numpy as np
 d = sys.argv[1]
 lat, missed, detectors, early = [], 0, {}, 0
-for f in sorted(os.listdir(os.path.join(d, "cases"))):
-    s = json.load(open(os.path.join(d, "cases", f)))["summary"]
-    fault = s["faults"][0]
-    for e in s["events"]:
-        if e["type"] == "fault_detected" and e["time_s"] < fault["start_s"]:
-            early += 1
-    if fault["detection_latency_s"] is None:
+for case in json.load(open(os.path.join(d, "sweep.json")))["cases"]:
+    start = float([v for k, v in case["params"].items() if k.startswith("faults.")][0])
+    s = json.load(open(os.path.join(d, "cases", case["id"] + ".json")))["summary"]
+    alarms = [e for e in s["events"] if e["type"] == "fault_detected"]
+    early += sum(1 for e in alarms if e["time_s"] < start)
+    after = [e for e in alarms if e["time_s"] >= start]
+    if not after:
         missed += 1
         continue
-    lat.append(fault["detection_latency_s"])
-    detectors[fault["detector"]] = detectors.get(fault["detector"], 0) + 1
+    lat.append(after[0]["time_s"] - start)
+    name = after[0]["detail"].split(":")[0]
+    detectors[name] = detectors.get(name, 0) + 1
 v = np.array(lat)
 p = np.percentile(v, [50, 90, 95]) if v.size else [float("nan")] * 3
 print(f"{os.path.basename(d)}: {v.size} detected, {missed} missed, {early} alarms before the fault; "

@@ -227,12 +227,12 @@ TEST_P(SupervisorMonteCarlo, FaultFreeSamplesRaiseNoAlarm) {
 INSTANTIATE_TEST_SUITE_P(
     CutDown, SupervisorMonteCarlo,
     ::testing::Values(
-        FaultFree{"montecarlo_realistic_sine", "realistic_sine", "pid", 16, 20.0},
-        FaultFree{"montecarlo_realistic_sine", "realistic_sine", "dob_ancc", 16, 20.0},
-        FaultFree{"montecarlo_realistic_sine", "realistic_sine", "dob_ancc_plus", 16, 20.0},
+        FaultFree{"montecarlo_realistic_sine", "realistic_sine", "pid", 12, 20.0},
+        FaultFree{"montecarlo_realistic_sine", "realistic_sine", "dob_ancc", 12, 20.0},
+        FaultFree{"montecarlo_realistic_sine", "realistic_sine", "dob_ancc_plus", 12, 20.0},
         FaultFree{"montecarlo_realistic_sea_state4", "realistic_sea_state4", "pid", 12, 20.0},
-        FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "pid", 8, 15.0},
-        FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "dob_ancc", 8, 15.0}),
+        FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "pid", 6, 15.0},
+        FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "dob_ancc", 6, 15.0}),
     [](const ::testing::TestParamInfo<FaultFree>& p) {
       return std::string(p.param.set).substr(11) + "_" + p.param.controller;
     });

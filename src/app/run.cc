@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -319,11 +320,11 @@ RunLoopOutcome RunSteps(const Simulation& sim, mjData* d, std::int64_t n_steps,
   std::int64_t k = 0;
   try {
     for (k = 0; k <= n_steps; ++k) {
-      observer->BeforeStep(d);
+      observer->BeforeStep(k, d);
       sim.Step(d, &rec);
       observer->AfterStep(k, rec, d);
-      metrics->Add(rec);
-      if (k % out_every == 0) {
+      if (metrics) metrics->Add(rec);
+      if (out_every > 0 && k % out_every == 0) {
         FillRow(rec, sig_x_p, &row);
         observer->Row(row);
       }
@@ -336,11 +337,31 @@ RunLoopOutcome RunSteps(const Simulation& sim, mjData* d, std::int64_t n_steps,
   } catch (const DivergenceError& e) {
     outcome.failure = e.what();
     outcome.failure_time_s = e.time_s();
-    metrics->AddEvent({e.time_s(), "divergence", e.what()});
+    if (metrics) metrics->AddEvent({e.time_s(), "divergence", e.what()});
   }
-  if (EnergyLedger energy; sim.CylinderEnergy(d, &energy)) metrics->SetEnergy(energy);
+  if (EnergyLedger energy; metrics && sim.CylinderEnergy(d, &energy)) metrics->SetEnergy(energy);
   outcome.steps = k;
   return outcome;
+}
+
+std::optional<double> CylinderAttribute(const Simulation& sim, const std::string& key) {
+  const std::string name = sim.config().cylinder_instance + ":" + key;
+  const auto& overrides = sim.config().plugin_overrides;
+  if (const auto it = overrides.find(name); it != overrides.end()) {
+    double v = 0;
+    const std::string& text = it->second;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (r.ec == std::errc()) return v;
+  }
+  const mjModel* m = sim.model();
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, name.c_str());
+  if (id >= 0 && m->numeric_size[id] >= 1) return m->numeric_data[m->numeric_adr[id]];
+  if (const NumericAttribute* a = sim.cylinder().spec->FindNumeric(key)) return a->default_value;
+  return std::nullopt;
+}
+
+double CylinderSpoolLimit(const Simulation& sim) {
+  return CylinderAttribute(sim, "spool_limit").value_or(kNormalisedSpoolLimit);
 }
 
 std::int64_t RunStepCount(const Scenario& scenario, const Simulation& sim) {
@@ -349,7 +370,7 @@ std::int64_t RunStepCount(const Scenario& scenario, const Simulation& sim) {
 }
 
 MetricsAccumulator MakeRunMetrics(const Scenario& scenario, const Simulation& sim) {
-  return MetricsAccumulator(sim, scenario.Number("metrics.settle_s"), 1.0,
+  return MetricsAccumulator(sim, scenario.Number("metrics.settle_s"), CylinderSpoolLimit(sim),
                             scenario.Number("metrics.burst_pressure_Pa"));
 }
 
@@ -375,7 +396,7 @@ class CommandObserver : public RunObserver {
         progress_(progress),
         duration_s_(duration_s),
         wall0_(std::chrono::steady_clock::now()) {}
-  void BeforeStep(mjData* d) override {
+  void BeforeStep(std::int64_t, mjData* d) override {
     if (video_) video_->BeforeStep(d);
   }
   void AfterStep(std::int64_t k, const StepRecord& r, mjData* d) override {
@@ -396,6 +417,18 @@ class CommandObserver : public RunObserver {
   ProgressLine* progress_;
   double duration_s_;
   std::chrono::steady_clock::time_point wall0_;
+};
+
+// `ahcsim render --still`'s side of the loop: the one frame; the run ends once it is rendered.
+class StillObserver : public RunObserver {
+ public:
+  explicit StillObserver(FrameRecorder* still) : still_(still) {}
+  void BeforeStep(std::int64_t, mjData* d) override { still_->BeforeStep(d); }
+  void AfterStep(std::int64_t, const StepRecord& r, mjData* d) override { still_->AfterStep(r, d); }
+  bool StopRequested() override { return still_->done(); }
+
+ private:
+  FrameRecorder* still_;
 };
 
 }  // namespace
@@ -543,28 +576,25 @@ int RenderStillCommand(const Scenario& scenario, const StillOptions& options) {
   }
   const RenderSettings render = BuildRenderSettings(scenario, *sim);
   mjData* d = nullptr;
+  RunLoopOutcome outcome;
   try {
     FrameRecorder still(*sim, render.scene, RenderVesselPrescription(*sim), render.labels,
                         FrameTimes::Still(options.time_s),
                         [&path](const RgbImage& frame, double) { WritePng(path, frame); });
+    StillObserver observer(&still);
     d = sim->MakeData();
-    StepRecord rec;
-    while (!still.done()) {
-      still.BeforeStep(d);
-      sim->Step(d, &rec);
-      still.AfterStep(rec, d);
-    }
-  } catch (const DivergenceError& e) {
-    mj_deleteData(d);
-    std::cerr << "ahcsim: " << scenario.source_file() << ": " << e.what()
-              << " (before the still time)\n";
-    return 3;
+    outcome = RunSteps(*sim, d, RunStepCount(scenario, *sim), 0, nullptr, &observer);
   } catch (const RenderError& e) {
     mj_deleteData(d);
     std::cerr << "ahcsim: " << e.what() << "\n";
     return 4;
   }
   mj_deleteData(d);
+  if (!outcome.failure.empty()) {
+    std::cerr << "ahcsim: " << scenario.source_file() << ": " << outcome.failure
+              << " (before the still time)\n";
+    return 3;
+  }
   if (!options.quiet)
     std::cerr << "ahcsim: " << scenario.name() << ": t = " << FormatNumber(options.time_s)
               << " s -> " << path << "\n";

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -53,16 +54,17 @@ nlohmann::ordered_json RunSummaryJson(const Scenario& scenario, const MetricsAcc
                                       const std::string& failure, double failure_time_s,
                                       std::int64_t steps, double wall_s, bool interrupted = false);
 
-// The stepping loop every run of a whole scenario shares (`ahcsim run`, the Python module's
-// ahcsim.run): what the loop hands its caller besides the metrics.
+// The stepping loop every run of a scenario shares (`ahcsim run`, a sweep case, `ahcsim render
+// --still`, the Python module's ahcsim.run): what the loop hands its caller besides the metrics.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  virtual void BeforeStep(mjData* /*d*/) {}
+  // Before step k, with the state at the step's start; may throw to abandon the run.
+  virtual void BeforeStep(std::int64_t /*k*/, mjData* /*d*/) {}
   // After step k: its record and the state at the step's end; before the metrics take it.
   virtual void AfterStep(std::int64_t /*k*/, const StepRecord& /*record*/, mjData* /*d*/) {}
   // Every out_every-th step's timeseries.csv row (CsvColumns order).
-  virtual void Row(std::span<const double> row) = 0;
+  virtual void Row(std::span<const double> /*row*/) {}
   // Checked after every step: true ends the run there (SIGINT/SIGTERM, a Python interrupt).
   virtual bool StopRequested() { return false; }
 };
@@ -75,12 +77,21 @@ struct RunLoopOutcome {
 };
 
 // Steps d through k = 0 .. n_steps (step k records t = k·dt, the last one t = duration), every
-// record into *metrics, every out_every-th row to the observer. A divergence ends the loop and is
-// logged as an event in *metrics; other exceptions (the observer's) propagate.
+// record into *metrics, every out_every-th row to the observer (out_every <= 0: no rows). A
+// divergence ends the loop and is logged as an event in *metrics; other exceptions (the
+// observer's) propagate. metrics may be null (a still frame needs none).
 RunLoopOutcome RunSteps(const Simulation& sim, mjData* d, std::int64_t n_steps,
                         std::int64_t out_every, MetricsAccumulator* metrics, RunObserver* observer);
-// The steps of the whole run (run.duration_s / dt) and its metrics (metrics.settle_s,
-// metrics.burst_pressure_Pa).
+// The cylinder's effective attribute `key`: the scenario's override, else the model's <custom>
+// value, else the plugin's default; nullopt when the plugin has no such attribute.
+std::optional<double> CylinderAttribute(const Simulation& sim, const std::string& key);
+// A plugin without a spool_limit attribute takes spool commands normalised to |x_v| <= 1.
+constexpr double kNormalisedSpoolLimit = 1.0;
+// The cylinder plugin's spool travel limit |x_v| (its spool_limit attribute): the command
+// magnitude that counts as saturated in the metrics.
+double CylinderSpoolLimit(const Simulation& sim);
+// The steps of the whole run (run.duration_s / dt) and its metrics (metrics.settle_s, the
+// plugin's spool limit, metrics.burst_pressure_Pa).
 std::int64_t RunStepCount(const Scenario& scenario, const Simulation& sim);
 MetricsAccumulator MakeRunMetrics(const Scenario& scenario, const Simulation& sim);
 // summary.json of a run as `ahcsim run` writes it, before the optional "video" entry: the

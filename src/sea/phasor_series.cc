@@ -4,38 +4,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sea/simd_lanes.h"
+
 namespace ahcsim {
-namespace {
-
-// GCC/Clang vector extensions: 2 doubles (SSE2, every x86-64) or 4 (AVX2).
-using V2 = double __attribute__((vector_size(16)));
-using V4 = double __attribute__((vector_size(32)));
-constexpr int kLanes = 4;  // components per block; partial sums per sum
-
-template <class V>
-constexpr int kWidth = static_cast<int>(sizeof(V) / sizeof(double));
-
-// Out-parameter, not a return value: a 32-byte vector returned from a function compiled
-// without AVX would change the ABI (-Wpsabi).
-template <class V>
-[[gnu::always_inline]] inline void Load(V& v, const double* p) {
-  __builtin_memcpy(&v, p, sizeof v);
-}
-
-template <class V>
-[[gnu::always_inline]] inline void Store(double* p, const V& v) {
-  __builtin_memcpy(p, &v, sizeof v);
-}
-
-// The four partial sums of a quantity, added in one fixed order for both kernels.
-template <class V>
-[[gnu::always_inline]] inline double Total(const V (&parts)[kLanes / kWidth<V>]) {
-  double lanes[kLanes];
-  __builtin_memcpy(lanes, parts, sizeof lanes);
-  return (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
-}
-
-}  // namespace
+using namespace simd;  // NOLINT: this file's kernels are written in its lanes
 
 // Per block of four components: ω-weights, the exact rotation e^{iω dt}, and C_kc per channel.
 // The phasors sit in the state as [Re z ×4, Im z ×4] per block.
@@ -131,11 +103,6 @@ __attribute__((target("avx2"))) void ValueAvx2(const Block* b, std::size_t n, in
   ValueKernel<V4>(b, n, ch, z, rotate, value, accel);
 }
 
-bool CpuHasAvx2() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-}
-
 }  // namespace
 
 PhasorSeries::PhasorSeries(std::span<const double> omega,
@@ -149,10 +116,7 @@ PhasorSeries::PhasorSeries(std::span<const double> omega,
   if (!(dt_s > 0.0) || !std::isfinite(dt_s))
     throw std::invalid_argument("PhasorSeries: dt_s must lie in (0, inf)");
   if (resync_steps < 1) throw std::invalid_argument("PhasorSeries: resync_steps must be >= 1");
-  const bool avx2 = CpuHasAvx2();
-  if (kernel == Kernel::kAvx2 && !avx2)
-    throw std::invalid_argument("PhasorSeries: this CPU has no AVX2");
-  avx2_ = kernel == Kernel::kAvx2 || (kernel == Kernel::kAuto && avx2);
+  avx2_ = simd::UseAvx2(kernel, "PhasorSeries");
   auto data = std::make_shared<Blocks>();
   data->blocks.assign((omega.size() + kLanes - 1) / kLanes, Blocks::Block{});
   for (auto& b : data->blocks)

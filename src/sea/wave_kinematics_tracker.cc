@@ -4,40 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sea/simd_lanes.h"
+
 namespace ahcsim {
-namespace {
-
-// GCC/Clang vector extensions: 2 doubles (SSE2, every x86-64) or 4 (AVX2).
-using V2 = double __attribute__((vector_size(16)));
-using V4 = double __attribute__((vector_size(32)));
-constexpr int kLanes = 4;  // components per block; partial sums per sum
-
-template <class V>
-constexpr int kWidth = static_cast<int>(sizeof(V) / sizeof(double));
-
-// Out-parameter, not a return value: a 32-byte vector returned from a function compiled
-// without AVX would change the ABI (-Wpsabi).
-template <class V>
-[[gnu::always_inline]] inline void Load(V& v, const double* p) {
-  __builtin_memcpy(&v, p, sizeof v);
-}
-template <class V>
-[[gnu::always_inline]] inline void Store(double* p, const V& v) {
-  __builtin_memcpy(p, &v, sizeof v);
-}
-template <class V>
-[[gnu::always_inline]] inline double Total(const V (&parts)[kLanes / kWidth<V>]) {
-  double lanes[kLanes];
-  __builtin_memcpy(lanes, parts, sizeof lanes);
-  return (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
-}
-
-bool CpuHasAvx2() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-}
-
-}  // namespace
+using namespace simd;  // NOLINT: this file's kernels are written in its lanes
 
 // Per block of four components, the constants of WaveField::Term (and a·ω, a·ω²). The state
 // holds per block [Re P ×4, Im P ×4, E ×4].
@@ -192,10 +162,7 @@ WaveKinematicsTracker::WaveKinematicsTracker(const WaveField& field, double resy
       resync_period_s_(resync_period_s) {
   if (!(resync_period_s > 0.0) || !std::isfinite(resync_period_s))
     throw std::invalid_argument("WaveKinematicsTracker: resync_period_s must lie in (0, inf)");
-  const bool avx2 = CpuHasAvx2();
-  if (kernel == Kernel::kAvx2 && !avx2)
-    throw std::invalid_argument("WaveKinematicsTracker: this CPU has no AVX2");
-  avx2_ = kernel == Kernel::kAvx2 || (kernel == Kernel::kAuto && avx2);
+  avx2_ = simd::UseAvx2(kernel, "WaveKinematicsTracker");
   const auto terms = field.terms();
   auto data = std::make_shared<Blocks>();
   data->blocks.assign((terms.size() + kLanes - 1) / kLanes, Blocks::Block{});  // padding: a = 0

@@ -29,13 +29,6 @@ std::vector<double> Heave(const regress::SeriesTable& t) {
   return v;
 }
 
-double MaxAbs(const std::vector<double>& v) {
-  double m = 0;
-  for (const double x : v)
-    if (std::isfinite(x)) m = std::max(m, std::fabs(x));
-  return m;
-}
-
 }  // namespace
 
 std::vector<LineChart> ConvergeCharts(const std::string& scenario_name,
@@ -58,7 +51,7 @@ std::vector<LineChart> ConvergeCharts(const std::string& scenario_name,
     std::vector<double> at_finest = regress::ResampleLinear(t.time_s, Heave(t), finest.time_s);
     for (std::size_t k = 0; k < at_finest.size() && k < finest_heave.size(); ++k)
       at_finest[k] -= finest_heave[k];
-    diff_max = std::max(diff_max, MaxAbs(at_finest));
+    diff_max = std::max(diff_max, MaxAbsFinite(at_finest));
     diffs.push_back(std::move(at_finest));
   }
   const double scale = EngineeringScale(diff_max);

@@ -9,12 +9,6 @@ namespace ahcsim {
 
 namespace {
 
-constexpr std::array<std::array<float, 3>, 6> kColours = {{{0.16f, 0.5f, 1.0f},
-                                                           {1.0f, 0.56f, 0.1f},
-                                                           {0.3f, 0.75f, 0.35f},
-                                                           {0.9f, 0.3f, 0.3f},
-                                                           {0.65f, 0.45f, 0.9f},
-                                                           {0.6f, 0.6f, 0.62f}}};
 constexpr std::size_t kMaxCdfLines = 6;
 // Bars use the lower part of the plot; the legend (mjr_figure draws it top right) the rest.
 constexpr double kBarShare = 0.45;
@@ -39,7 +33,7 @@ LineChart CdfChart(const std::vector<MonteCarloCell>& cells, const std::string& 
     const auto it = cells[k].values.find(column);
     if (it == cells[k].values.end() || it->second.empty()) continue;
     const std::vector<double>& v = it->second;  // sorted
-    ChartSeries s{Ascii(cells[k].label), kColours[k % kColours.size()], {}, {}};
+    ChartSeries s{Ascii(cells[k].label), kSeriesColours[k % kSeriesColours.size()], {}, {}};
     const double n = static_cast<double>(v.size());
     for (std::size_t i = 0; i < v.size() && s.x.size() + 2 <= mjMAXLINEPNT; ++i) {
       s.x.push_back(static_cast<float>(v[i]));
@@ -70,7 +64,7 @@ LineChart SensitivityChart(const MonteCarloCell& cell, const std::string& column
   for (std::size_t i = 0; i < rows.size() && i < mjMAXLINE; ++i) {
     char name[160];
     std::snprintf(name, sizeof name, "%s %+.2f", rows[i]->parameter.c_str(), rows[i]->rho);
-    ChartSeries s{Ascii(name), kColours[i % kColours.size()], {}, {}};
+    ChartSeries s{Ascii(name), kSeriesColours[i % kSeriesColours.size()], {}, {}};
     const float y = static_cast<float>(i + 1);
     s.x = {static_cast<float>(std::min(0.0, rows[i]->rho)),
            static_cast<float>(std::max(0.0, rows[i]->rho))};  // x ascending

@@ -16,13 +16,6 @@ constexpr std::array<float, 3> kCurrent{1.0f, 0.56f, 0.1f};
 constexpr std::array<float, 3> kDifference{0.85f, 0.2f, 0.2f};
 constexpr std::array<float, 3> kWorst{0.6f, 0.6f, 0.64f};
 
-double MaxAbs(const std::vector<double>& v) {
-  double m = 0;
-  for (const double x : v)
-    if (std::isfinite(x)) m = std::max(m, std::fabs(x));
-  return m;
-}
-
 }  // namespace
 
 std::vector<LineChart> OverlayCharts(const OverlayPlotRequest& r) {
@@ -36,7 +29,7 @@ std::vector<LineChart> OverlayCharts(const OverlayPlotRequest& r) {
   std::vector<double> diff(g.time_s.size());
   for (std::size_t k = 0; k < diff.size(); ++k) diff[k] = at_golden[k] - gv[k];
 
-  const double scale = EngineeringScale(std::max(MaxAbs(gv), MaxAbs(cv)));
+  const double scale = EngineeringScale(std::max(MaxAbsFinite(gv), MaxAbsFinite(cv)));
   LineChart overlay;
   overlay.title =
       r.case_name + ": " + r.column + ", golden and current" + EngineeringScaleText(scale);
@@ -46,7 +39,7 @@ std::vector<LineChart> OverlayCharts(const OverlayPlotRequest& r) {
   overlay.series = {EnvelopeSeries("golden", kGolden, g.time_s, gv, t0, t1, scale, kBins),
                     EnvelopeSeries("current", kCurrent, c.time_s, cv, t0, t1, scale, kBins)};
 
-  const double diff_scale = EngineeringScale(MaxAbs(diff));
+  const double diff_scale = EngineeringScale(MaxAbsFinite(diff));
   LineChart difference;
   difference.title =
       r.column + ": current - golden" + EngineeringScaleText(diff_scale) +

@@ -33,6 +33,13 @@ int NiceRange(double* lo, double* hi, int ticks, double* step) {
 
 }  // namespace
 
+double MaxAbsFinite(const std::vector<double>& v) {
+  double m = 0;
+  for (const double x : v)
+    if (std::isfinite(x)) m = std::max(m, std::fabs(x));
+  return m;
+}
+
 double NiceTickStep(double span, int ticks) {
   const double raw = span / std::max(1, ticks);
   const double decade = std::pow(10.0, std::floor(std::log10(raw)));

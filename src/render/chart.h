@@ -38,6 +38,18 @@ struct LineChart {
   double legend_headroom = 0.0;
 };
 
+// Line colours of the report charts, distinct on white and on the dark legend box: series i
+// takes kSeriesColours[i % 6] (sweep/sweep_file.cc allows at most 6 lines a plot).
+inline constexpr std::array<std::array<float, 3>, 6> kSeriesColours = {{{0.16f, 0.5f, 1.0f},
+                                                                       {1.0f, 0.56f, 0.1f},
+                                                                       {0.3f, 0.75f, 0.35f},
+                                                                       {0.9f, 0.3f, 0.3f},
+                                                                       {0.65f, 0.45f, 0.9f},
+                                                                       {0.6f, 0.6f, 0.62f}}};
+
+// The largest |v_i| over the finite values (0 when there are none).
+double MaxAbsFinite(const std::vector<double>& v);
+
 // A tick step of 1, 2 or 5 × 10^n with about `ticks` steps across `span`.
 double NiceTickStep(double span, int ticks);
 

@@ -132,147 +132,176 @@ Simulation::Simulation(const PluginRegistry& registry, SimulationConfig config)
       m->opt.timestep = config_.timestep_s;
       if (!config_.payload_weight) mju_zero3(m->opt.gravity);
     }
-    payload_body_ = mj_name2id(model_, mjOBJ_BODY, config_.payload_body.c_str());
-    if (payload_body_ < 0)
-      throw ConfigError(config_.model_path + ": no payload body named '" + config_.payload_body +
-                        "'");
-    if (config_.payload_mass_kg > 0) {
-      // Scale mass and inertia together, so the body keeps its shape.
-      const double scale = config_.payload_mass_kg / model_->body_mass[payload_body_];
-      model_->body_mass[payload_body_] = config_.payload_mass_kg;
-      for (int i = 0; i < 3; ++i) model_->body_inertia[3 * payload_body_ + i] *= scale;
-      mjData* scratch = mj_makeData(model_);  // mj_setConst needs an mjData to work in
-      mj_setConst(model_, scratch);
-      mj_deleteData(scratch);
-    }
-    cylinder_joint_ = mj_name2id(model_, mjOBJ_JOINT, config_.cylinder_joint.c_str());
-    if (cylinder_joint_ < 0)
-      throw ConfigError(config_.model_path + ": no cylinder joint named '" +
-                        config_.cylinder_joint + "'");
-    if (config_.crane) {
-      for (const auto& name : config_.crane->crane_joints) {
-        const int j = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
-        if (j < 0) throw ConfigError(config_.model_path + ": no crane joint named '" + name + "'");
-        model_->jnt_stiffness[j] = config_.crane->servo_stiffness_N_m_per_rad;
-        model_->dof_damping[model_->jnt_dofadr[j]] = config_.crane->servo_damping_N_m_s_per_rad;
-        if (!config_.crane->lock_crane_joints) crane_spring_joints_.push_back(j);
-      }
-      for (const auto& name : config_.crane->flexible_joints) {
-        const int j = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
-        if (j < 0 || model_->jnt_type[j] != mjJNT_HINGE || !(model_->jnt_stiffness[j] > 0))
-          throw ConfigError(config_.model_path + ": crane.structure = \"flexible\" needs a " +
-                            "hinge with a spring named '" + name +
-                            "' (models/crane_vessel_flexible.xml)");
-        flexible_joints_.push_back(j);
-        crane_spring_joints_.push_back(j);
-      }
-      if (const int luff = mj_name2id(model_, mjOBJ_JOINT, config_.crane->luff_joint.c_str());
-          luff >= 0)
-        rigid_tip_body_ = model_->body_parentid[model_->jnt_bodyid[luff]];
-      std::vector<std::string> prescribed = config_.crane->vessel_joints;
-      if (config_.crane->lock_crane_joints)
-        prescribed.insert(prescribed.end(), config_.crane->crane_joints.begin(),
-                          config_.crane->crane_joints.end());
-      vessel_ = std::make_unique<PrescribedVessel>(model_, prescribed);
-      coupling_ = std::make_unique<PayloadCoupling>(model_, config_.crane->coupling);
-      vessel_stepper_ =
-          std::make_unique<VesselMotionStepper>(*config_.crane->vessel_motion, config_.timestep_s);
-      tip_site_ = mj_name2id(model_, mjOBJ_SITE, config_.crane->tip_site.c_str());
-      mru_site_ = mj_name2id(model_, mjOBJ_SITE, config_.crane->mru_site.c_str());
-      if (tip_site_ < 0 || mru_site_ < 0)
-        throw ConfigError(config_.model_path + ": the crane model needs sites '" +
-                          config_.crane->tip_site + "' and '" + config_.crane->mru_site + "'");
-    } else {
-      x_h0_m_ = config_.heave->At(0.0).x_m;
-      heave_stepper_ = std::make_unique<HeaveStepper>(config_.heave, config_.timestep_s);
-      vessel_ = std::make_unique<PrescribedVessel>(model_,
-                                                   std::vector<std::string>{config_.vessel_joint});
-    }
-    try {
-      sensors_ = std::make_unique<SensorLayer>(config_.sensors, config_.timestep_s);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(e.what());  // "sensors.<name>.<key> = <value>: must be ..."
-    }
-    controller_adr_ = 0;
-    sensor_adr_ = config_.controller->state_size();
-    coupling_adr_ = sensor_adr_ + sensors_->state_size();
-    if (coupling_) line_tension_adr_ = coupling_adr_ + coupling_->state_size();
-    motion_cache_adr_ = coupling_adr_ + (coupling_ ? coupling_->state_size() + 1 : 0);
-    motion_cache_size_ =
-        vessel_stepper_ ? vessel_stepper_->state_size() : heave_stepper_->state_size();
-    plugins_adr_ = motion_cache_adr_ + motion_cache_size_;
-    plugins_ = BindPlugins(registry, model_, config_.plugin_overrides, plugins_adr_);
-    cylinder_index_ = plugins_.size();
-    for (std::size_t i = 0; i < plugins_.size(); ++i)
-      if (plugins_[i].name == config_.cylinder_instance) cylinder_index_ = i;
-    if (cylinder_index_ == plugins_.size())
-      throw ConfigError(config_.model_path + ": no plugin instance named '" +
-                        config_.cylinder_instance + "'");
+    ScalePayloadMass();
+    FindCylinderJoint();
+    SetUpVesselMotion();
+    LayOutUserdataAndBindPlugins(registry);
     RefuseLoadWarning(config_.model_path, load_warning);
-    const auto& specs = plugin_signal_specs();
-    if (specs.size() > kMaxPluginSignals) throw ConfigError("plugin publishes too many signals");
-    sig_x_p_ = signal_index("x_p_m");
-    sig_v_p_ = signal_index("v_p_m_per_s");
-    sig_P_i_ = signal_index("P_i_Pa");
-    sig_P_o_ = signal_index("P_o_Pa");
-    const int command_slot = cylinder().impl->InputIndex("spool_command");
-    if (command_slot < 0)
-      throw ConfigError("plugin " + cylinder().spec->name + " has no input spool_command");
-    command_adr_ = cylinder().state_adr + command_slot;
-    if (const int blocking = cylinder().impl->InputIndex("blocking_valve"); blocking >= 0)
-      blocking_adr_ = cylinder().state_adr + blocking;
+    BindCylinderSignalsAndInputs();
     base_dof_damping_.assign(model_->dof_damping, model_->dof_damping + model_->nv);
     for (double b : base_dof_damping_) any_base_damping_ = any_base_damping_ || b > 0.0;
-    if (rigid_tip_body_ >= 0) {
-      // The tip at the reference pose (qpos0), in the luff joint's parent body frame.
-      mjData* scratch = mj_makeData(model_);
-      mj_kinematics(model_, scratch);
-      const double* p = scratch->xpos + 3 * rigid_tip_body_;
-      const double* R = scratch->xmat + 9 * rigid_tip_body_;
-      const double* tip = scratch->site_xpos + 3 * tip_site_;
-      for (int i = 0; i < 3; ++i)
-        rigid_tip_in_body_m_[i] =
-            R[i] * (tip[0] - p[0]) + R[3 + i] * (tip[1] - p[1]) + R[6 + i] * (tip[2] - p[2]);
-      mj_deleteData(scratch);
-    }
-    {
-      mjData* scratch = MakeData();  // the state at t = 0 (one mjData: each clears its arena)
-      // The tracking target is referred to the tip's height at t = 0.
-      if (coupling_) tip_z0_m_ = scratch->site_xpos[3 * tip_site_ + 2];
-      // The stroke and the joint inertia at t = 0.
-      // The crane's springs first: a too-stiff boom hinge also unsettles the plugin's checks.
-      std::string problem = CraneJointTimestepProblem(scratch);
-      for (const auto& p : plugins_) {
-        if (!problem.empty()) break;
-        problem = p.impl->TimestepProblem(model_, scratch, config_.timestep_s);
-        if (!problem.empty()) {
-          problem = "run.timestep_s: " + FormatNumber(config_.timestep_s) +
-                    " s is too coarse for " + p.name + ": " + problem;
-          break;
-        }
-      }
-      if (problem.empty() && coupling_) {
-        problem = coupling_->TimestepProblem(model_, scratch, config_.timestep_s);
-        if (!problem.empty())
-          problem = "run.timestep_s: " + FormatNumber(config_.timestep_s) +
-                    " s is too coarse for the hoist line: " + problem;
-      }
-      mj_deleteData(scratch);
-      if (!problem.empty()) throw ConfigError(problem);
-    }
-    const double steps_per_sample = 1.0 / (config_.controller_rate_hz * config_.timestep_s);
-    controller_period_steps_ = static_cast<int>(std::lround(steps_per_sample));
-    if (controller_period_steps_ < 1 ||
-        std::abs(steps_per_sample - controller_period_steps_) > 1e-9)
-      throw ConfigError("controller.rate_hz: " + FormatNumber(config_.controller_rate_hz) +
-                        " Hz must divide the step rate " + FormatNumber(1.0 / config_.timestep_s) +
-                        " Hz into a whole number of steps (valid: " +
-                        FormatNumber(1.0 / config_.timestep_s) + " Hz / n for a whole n >= 1)");
+    MeasureRigidTip();
+    MeasureTipAndCheckTimestepAtStart();
+    SetControllerPeriod();
   } catch (...) {
     if (render_model_ != model_) mj_deleteModel(render_model_);
     mj_deleteModel(model_);
     throw;
   }
+}
+
+void Simulation::ScalePayloadMass() {
+  payload_body_ = mj_name2id(model_, mjOBJ_BODY, config_.payload_body.c_str());
+  if (payload_body_ < 0)
+    throw ConfigError(config_.model_path + ": no payload body named '" + config_.payload_body +
+                      "'");
+  if (config_.payload_mass_kg > 0) {
+    // Scale mass and inertia together, so the body keeps its shape.
+    const double scale = config_.payload_mass_kg / model_->body_mass[payload_body_];
+    model_->body_mass[payload_body_] = config_.payload_mass_kg;
+    for (int i = 0; i < 3; ++i) model_->body_inertia[3 * payload_body_ + i] *= scale;
+    mjData* scratch = mj_makeData(model_);  // mj_setConst needs an mjData to work in
+    mj_setConst(model_, scratch);
+    mj_deleteData(scratch);
+  }
+}
+
+void Simulation::FindCylinderJoint() {
+  cylinder_joint_ = mj_name2id(model_, mjOBJ_JOINT, config_.cylinder_joint.c_str());
+  if (cylinder_joint_ < 0)
+    throw ConfigError(config_.model_path + ": no cylinder joint named '" + config_.cylinder_joint +
+                      "'");
+}
+
+void Simulation::SetUpVesselMotion() {
+  if (config_.crane) {
+    for (const auto& name : config_.crane->crane_joints) {
+      const int j = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
+      if (j < 0) throw ConfigError(config_.model_path + ": no crane joint named '" + name + "'");
+      model_->jnt_stiffness[j] = config_.crane->servo_stiffness_N_m_per_rad;
+      model_->dof_damping[model_->jnt_dofadr[j]] = config_.crane->servo_damping_N_m_s_per_rad;
+      if (!config_.crane->lock_crane_joints) crane_spring_joints_.push_back(j);
+    }
+    for (const auto& name : config_.crane->flexible_joints) {
+      const int j = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
+      if (j < 0 || model_->jnt_type[j] != mjJNT_HINGE || !(model_->jnt_stiffness[j] > 0))
+        throw ConfigError(config_.model_path + ": crane.structure = \"flexible\" needs a " +
+                          "hinge with a spring named '" + name +
+                          "' (models/crane_vessel_flexible.xml)");
+      flexible_joints_.push_back(j);
+      crane_spring_joints_.push_back(j);
+    }
+    if (const int luff = mj_name2id(model_, mjOBJ_JOINT, config_.crane->luff_joint.c_str());
+        luff >= 0)
+      rigid_tip_body_ = model_->body_parentid[model_->jnt_bodyid[luff]];
+    std::vector<std::string> prescribed = config_.crane->vessel_joints;
+    if (config_.crane->lock_crane_joints)
+      prescribed.insert(prescribed.end(), config_.crane->crane_joints.begin(),
+                        config_.crane->crane_joints.end());
+    vessel_ = std::make_unique<PrescribedVessel>(model_, prescribed);
+    coupling_ = std::make_unique<PayloadCoupling>(model_, config_.crane->coupling);
+    vessel_stepper_ =
+        std::make_unique<VesselMotionStepper>(*config_.crane->vessel_motion, config_.timestep_s);
+    tip_site_ = mj_name2id(model_, mjOBJ_SITE, config_.crane->tip_site.c_str());
+    mru_site_ = mj_name2id(model_, mjOBJ_SITE, config_.crane->mru_site.c_str());
+    if (tip_site_ < 0 || mru_site_ < 0)
+      throw ConfigError(config_.model_path + ": the crane model needs sites '" +
+                        config_.crane->tip_site + "' and '" + config_.crane->mru_site + "'");
+  } else {
+    x_h0_m_ = config_.heave->At(0.0).x_m;
+    heave_stepper_ = std::make_unique<HeaveStepper>(config_.heave, config_.timestep_s);
+    vessel_ =
+        std::make_unique<PrescribedVessel>(model_, std::vector<std::string>{config_.vessel_joint});
+  }
+}
+
+void Simulation::LayOutUserdataAndBindPlugins(const PluginRegistry& registry) {
+  try {
+    sensors_ = std::make_unique<SensorLayer>(config_.sensors, config_.timestep_s);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());  // "sensors.<name>.<key> = <value>: must be ..."
+  }
+  controller_adr_ = 0;
+  sensor_adr_ = config_.controller->state_size();
+  coupling_adr_ = sensor_adr_ + sensors_->state_size();
+  if (coupling_) line_tension_adr_ = coupling_adr_ + coupling_->state_size();
+  motion_cache_adr_ = coupling_adr_ + (coupling_ ? coupling_->state_size() + 1 : 0);
+  motion_cache_size_ =
+      vessel_stepper_ ? vessel_stepper_->state_size() : heave_stepper_->state_size();
+  plugins_adr_ = motion_cache_adr_ + motion_cache_size_;
+  plugins_ = BindPlugins(registry, model_, config_.plugin_overrides, plugins_adr_);
+  cylinder_index_ = plugins_.size();
+  for (std::size_t i = 0; i < plugins_.size(); ++i)
+    if (plugins_[i].name == config_.cylinder_instance) cylinder_index_ = i;
+  if (cylinder_index_ == plugins_.size())
+    throw ConfigError(config_.model_path + ": no plugin instance named '" +
+                      config_.cylinder_instance + "'");
+}
+
+void Simulation::BindCylinderSignalsAndInputs() {
+  const auto& specs = plugin_signal_specs();
+  if (specs.size() > kMaxPluginSignals) throw ConfigError("plugin publishes too many signals");
+  sig_x_p_ = signal_index("x_p_m");
+  sig_v_p_ = signal_index("v_p_m_per_s");
+  sig_P_i_ = signal_index("P_i_Pa");
+  sig_P_o_ = signal_index("P_o_Pa");
+  const int command_slot = cylinder().impl->InputIndex("spool_command");
+  if (command_slot < 0)
+    throw ConfigError("plugin " + cylinder().spec->name + " has no input spool_command");
+  command_adr_ = cylinder().state_adr + command_slot;
+  if (const int blocking = cylinder().impl->InputIndex("blocking_valve"); blocking >= 0)
+    blocking_adr_ = cylinder().state_adr + blocking;
+}
+
+void Simulation::MeasureRigidTip() {
+  if (rigid_tip_body_ >= 0) {
+    // The tip at the reference pose (qpos0), in the luff joint's parent body frame.
+    mjData* scratch = mj_makeData(model_);
+    mj_kinematics(model_, scratch);
+    const double* p = scratch->xpos + 3 * rigid_tip_body_;
+    const double* R = scratch->xmat + 9 * rigid_tip_body_;
+    const double* tip = scratch->site_xpos + 3 * tip_site_;
+    for (int i = 0; i < 3; ++i)
+      rigid_tip_in_body_m_[i] =
+          R[i] * (tip[0] - p[0]) + R[3 + i] * (tip[1] - p[1]) + R[6 + i] * (tip[2] - p[2]);
+    mj_deleteData(scratch);
+  }
+}
+
+void Simulation::MeasureTipAndCheckTimestepAtStart() {
+  mjData* scratch = MakeData();  // the state at t = 0 (one mjData: each clears its arena)
+  // The tracking target is referred to the tip's height at t = 0.
+  if (coupling_) tip_z0_m_ = scratch->site_xpos[3 * tip_site_ + 2];
+  // The stroke and the joint inertia at t = 0.
+  // The crane's springs first: a too-stiff boom hinge also unsettles the plugin's checks.
+  std::string problem = CraneJointTimestepProblem(scratch);
+  for (const auto& p : plugins_) {
+    if (!problem.empty()) break;
+    problem = p.impl->TimestepProblem(model_, scratch, config_.timestep_s);
+    if (!problem.empty()) {
+      problem = "run.timestep_s: " + FormatNumber(config_.timestep_s) + " s is too coarse for " +
+                p.name + ": " + problem;
+      break;
+    }
+  }
+  if (problem.empty() && coupling_) {
+    problem = coupling_->TimestepProblem(model_, scratch, config_.timestep_s);
+    if (!problem.empty())
+      problem = "run.timestep_s: " + FormatNumber(config_.timestep_s) +
+                " s is too coarse for the hoist line: " + problem;
+  }
+  mj_deleteData(scratch);
+  if (!problem.empty()) throw ConfigError(problem);
+}
+
+void Simulation::SetControllerPeriod() {
+  const double steps_per_sample = 1.0 / (config_.controller_rate_hz * config_.timestep_s);
+  controller_period_steps_ = static_cast<int>(std::lround(steps_per_sample));
+  if (controller_period_steps_ < 1 || std::abs(steps_per_sample - controller_period_steps_) > 1e-9)
+    throw ConfigError("controller.rate_hz: " + FormatNumber(config_.controller_rate_hz) +
+                      " Hz must divide the step rate " + FormatNumber(1.0 / config_.timestep_s) +
+                      " Hz into a whole number of steps (valid: " +
+                      FormatNumber(1.0 / config_.timestep_s) + " Hz / n for a whole n >= 1)");
 }
 
 Simulation::~Simulation() {
@@ -708,11 +737,13 @@ void Simulation::CheckState(const mjData* d, double t_s) const {
   if (!AllFinite(d->userdata, integrated_end) ||
       !AllFinite(d->userdata + plugins_adr_, model_->nuserdata - plugins_adr_))
     throw DivergenceError(t_s, "non-finite plugin, sensor or controller state");
-  const auto s = cylinder().State(d);
-  for (int idx : {0, 1})
-    if (std::abs(s[idx]) > kPressureBound_Pa)
-      throw DivergenceError(t_s, std::string(idx == 0 ? "P_i" : "P_o") + " = " +
-                                     FormatNumber(s[idx]) + " Pa is beyond 1e9 Pa");
+  const BoundInstance& cyl = cylinder();
+  for (const auto& [signal, name] : {std::pair{sig_P_i_, "P_i"}, std::pair{sig_P_o_, "P_o"}}) {
+    const double p_Pa = cyl.impl->Signal(model_, d, cyl.State(d), signal);
+    if (std::abs(p_Pa) > kPressureBound_Pa)
+      throw DivergenceError(
+          t_s, std::string(name) + " = " + FormatNumber(p_Pa) + " Pa is beyond 1e9 Pa");
+  }
 }
 
 }  // namespace ahcsim

@@ -155,6 +155,26 @@ class Simulation {
   // "" or why a crane joint's spring is too stiff for its effective inertia at dt.
   std::string CraneJointTimestepProblem(mjData* d) const;
 
+  // The constructor's parts, in the order it calls them; each throws ConfigError.
+  // The payload body; its mass and inertia scaled to config_.payload_mass_kg (when > 0).
+  void ScalePayloadMass();
+  void FindCylinderJoint();
+  // Full crane: crane joints, flexible hinges, prescribed vessel, hoist line, sites. 1-DOF: the
+  // vessel heave joint.
+  void SetUpVesselMotion();
+  // The userdata layout [controller | sensors | coupling | motion cache | plugins] and the
+  // plugins bound into it.
+  void LayOutUserdataAndBindPlugins(const PluginRegistry& registry);
+  // The cylinder's signal indices and its spool_command (and blocking_valve) input slots.
+  void BindCylinderSignalsAndInputs();
+  // The rigid crane's tip at the reference pose, in the luff joint's parent body frame.
+  void MeasureRigidTip();
+  // At t = 0: the tip height (the tracking target's reference), then the crane's springs, every
+  // plugin and the hoist line checked against run.timestep_s.
+  void MeasureTipAndCheckTimestepAtStart();
+  // controller.rate_hz => whole steps per controller sample.
+  void SetControllerPeriod();
+
   // Throws DivergenceError at t_s (the step's end) for a state that cannot be continued.
   void CheckState(const mjData* d, double t_s) const;
   // (forces in d, the plugins' stiff damping) => model_->dof_damping raised for this step's

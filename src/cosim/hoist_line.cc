@@ -130,26 +130,19 @@ void MatVec3(const double* m, const double* x, double* y) {
   for (int r = 0; r < 3; ++r) y[r] = m[3 * r] * x[0] + m[3 * r + 1] * x[1] + m[3 * r + 2] * x[2];
 }
 
-// (nodes x, v at the substep start; ends; l, l̇) => x, v after one substep, end forces.
-// Semi-implicit Euler with the axial damper implicit:
-//   M_p (v_p⁺ − v_p) = h [F_p − T_{p−1} t_{p−1} + T_p t_p],   x_p⁺ = x_p + h v_p⁺,
-//   T_j = EA ε_j − c (1 + ε_j) l̇/l + (c/l) t_jᵀ(v_{j+1}⁺ − v_j⁺)   (segments taut at the start).
-// The damper makes a block-tridiagonal SPD system with rank-one couplings −h(c/l) t tᵀ, solved
-// by block Thomas in O(N). A segment whose total T⁺ would be negative is switched slack (T = 0)
-// and the system re-solved, so no segment ever pushes; the active set only shrinks, so this ends
-// after at most N solves (usually one).
-SubstepEnds LumpedSubstep(const LumpedSubstepInput& in, double* x, double* v, LumpedScratch& s) {
-  const HoistLineConfig& c = in.c;
-  const int n_seg = in.n_seg, n = n_seg - 1;
-  const double h = in.h_s, l = in.l_m;
-  const double ea = c.axial_stiffness_N, b = c.axial_damping_N_s / l;
-  const double g = c.gravity_m_per_s2, rho = c.water_density_kg_per_m3;
-  const double rope_area_m2 = 0.25 * kPi * c.diameter_m * c.diameter_m;
-  const auto pos = [&](int p) -> const double* {  // p = 0: A, 1..N−1: nodes, N: B
-    return p == 0 ? in.pa : (p == n_seg ? in.pb : x + 3 * (p - 1));
-  };
+// Point p of the line at the substep start: 0 is A, 1..N−1 the nodes x, N is B.
+const double* LinePoint(const LumpedSubstepInput& in, const double* x, int p) {
+  return p == 0 ? in.pa : (p == in.n_seg ? in.pb : x + 3 * (p - 1));
+}
 
-  // Segments: direction, strain, explicit tension (spring and the winch part of the damper).
+// Segments j = 0..N−1 at the substep start: unit vector, whether taut, and the explicit part of
+// the tension (spring and the winch part of the damper).
+void SegmentTensions(const LumpedSubstepInput& in, const double* x, LumpedScratch& s) {
+  const HoistLineConfig& c = in.c;
+  const int n_seg = in.n_seg;
+  const double l = in.l_m;
+  const double ea = c.axial_stiffness_N;
+  const auto pos = [&](int p) { return LinePoint(in, x, p); };
   for (int j = 0; j < n_seg; ++j) {
     const double* p0 = pos(j);
     const double* p1 = pos(j + 1);
@@ -165,8 +158,18 @@ SubstepEnds LumpedSubstep(const LumpedSubstepInput& in, double* x, double* v, Lu
     }
     s.tension_N[j] = ea * strain - c.axial_damping_N_s * (1.0 + strain) * in.l_dot_m_per_s / l;
   }
+}
 
-  // Node loads and mass matrices M = m I + m_a (I − τ τᵀ) (normal added mass when wet).
+// Node loads (gravity, buoyancy, still-water Morison drag) and mass matrices
+// M = m I + m_a (I − τ τᵀ) (normal added mass when wet).
+void NodeLoadsAndMasses(const LumpedSubstepInput& in, const double* x, const double* v,
+                        LumpedScratch& s) {
+  const HoistLineConfig& c = in.c;
+  const int n_seg = in.n_seg, n = n_seg - 1;
+  const double l = in.l_m;
+  const double g = c.gravity_m_per_s2, rho = c.water_density_kg_per_m3;
+  const double rope_area_m2 = 0.25 * kPi * c.diameter_m * c.diameter_m;
+  const auto pos = [&](int p) { return LinePoint(in, x, p); };
   const double node_mass_kg = c.mass_per_length_kg_per_m * l;
   for (int q = 0; q < n; ++q) {
     double* f = s.load_N.data() + 3 * q;
@@ -200,98 +203,245 @@ SubstepEnds LumpedSubstep(const LumpedSubstepInput& in, double* x, double* v, Lu
       }
     }
   }
+}
 
-  for (int solve = 0; solve <= n_seg; ++solve) {
-    for (int j = 0; j < n_seg; ++j) s.beta_kg[j] = s.active[j] ? h * b : 0.0;
-    // Forward sweep over the nodes p = 1..N−1 (q = p − 1).
-    for (int q = 0; q < n; ++q) {
-      const int p = q + 1;
-      const double* ta = s.unit.data() + 3 * (p - 1);  // segment above the node
-      const double* tb = s.unit.data() + 3 * p;        // segment below the node
-      const double beta_a = s.beta_kg[p - 1], beta_b = s.beta_kg[p];
-      const double t_above = s.active[p - 1] ? s.tension_N[p - 1] : 0.0;
-      const double t_below = s.active[p] ? s.tension_N[p] : 0.0;
-      double* r = s.rhs.data() + 3 * q;
-      MatVec3(s.mass_kg.data() + 9 * q, v + 3 * q, r);
+// The implicit velocity update over the active segments: the block-tridiagonal system solved
+// by block Thomas (forward sweep, back substitution) into s.v_new.
+void SolveNodeVelocities(const LumpedSubstepInput& in, const double* v, LumpedScratch& s) {
+  const int n_seg = in.n_seg, n = n_seg - 1;
+  const double h = in.h_s;
+  const double b = in.c.axial_damping_N_s / in.l_m;
+  for (int j = 0; j < n_seg; ++j) s.beta_kg[j] = s.active[j] ? h * b : 0.0;
+  // Forward sweep over the nodes p = 1..N−1 (q = p − 1).
+  for (int q = 0; q < n; ++q) {
+    const int p = q + 1;
+    const double* ta = s.unit.data() + 3 * (p - 1);  // segment above the node
+    const double* tb = s.unit.data() + 3 * p;        // segment below the node
+    const double beta_a = s.beta_kg[p - 1], beta_b = s.beta_kg[p];
+    const double t_above = s.active[p - 1] ? s.tension_N[p - 1] : 0.0;
+    const double t_below = s.active[p] ? s.tension_N[p] : 0.0;
+    double* r = s.rhs.data() + 3 * q;
+    MatVec3(s.mass_kg.data() + 9 * q, v + 3 * q, r);
+    for (int k = 0; k < 3; ++k) {
+      r[k] += h * (s.load_N[3 * q + k] - t_above * ta[k] + t_below * tb[k]);
+    }
+    double d[9];
+    for (int i = 0; i < 3; ++i) {
       for (int k = 0; k < 3; ++k) {
-        r[k] += h * (s.load_N[3 * q + k] - t_above * ta[k] + t_below * tb[k]);
+        d[3 * i + k] =
+            s.mass_kg[9 * q + 3 * i + k] + beta_a * ta[i] * ta[k] + beta_b * tb[i] * tb[k];
       }
-      double d[9];
+    }
+    if (p == 1) {
+      const double ta_va = Dot(ta, in.va);  // A's velocity is known
+      for (int k = 0; k < 3; ++k) r[k] += beta_a * ta[k] * ta_va;
+    } else if (beta_a > 0.0) {
+      // Eliminate node p − 1 through the coupling −β t tᵀ.
+      const double* d_prev = s.d_inv.data() + 9 * (q - 1);
+      double w[3], y[3];
+      MatVec3(d_prev, ta, w);
+      MatVec3(d_prev, s.rhs.data() + 3 * (q - 1), y);
+      const double ta_w = Dot(ta, w), ta_y = Dot(ta, y);
       for (int i = 0; i < 3; ++i) {
-        for (int k = 0; k < 3; ++k) {
-          d[3 * i + k] =
-              s.mass_kg[9 * q + 3 * i + k] + beta_a * ta[i] * ta[k] + beta_b * tb[i] * tb[k];
-        }
-      }
-      if (p == 1) {
-        const double ta_va = Dot(ta, in.va);  // A's velocity is known
-        for (int k = 0; k < 3; ++k) r[k] += beta_a * ta[k] * ta_va;
-      } else if (beta_a > 0.0) {
-        // Eliminate node p − 1 through the coupling −β t tᵀ.
-        const double* d_prev = s.d_inv.data() + 9 * (q - 1);
-        double w[3], y[3];
-        MatVec3(d_prev, ta, w);
-        MatVec3(d_prev, s.rhs.data() + 3 * (q - 1), y);
-        const double ta_w = Dot(ta, w), ta_y = Dot(ta, y);
-        for (int i = 0; i < 3; ++i) {
-          r[i] += beta_a * ta[i] * ta_y;
-          for (int k = 0; k < 3; ++k) d[3 * i + k] -= beta_a * beta_a * ta_w * ta[i] * ta[k];
-        }
-      }
-      if (p == n_seg - 1) {
-        const double tb_vb = Dot(tb, in.vb);  // B's velocity is known
-        for (int k = 0; k < 3; ++k) r[k] += beta_b * tb[k] * tb_vb;
-      }
-      Inverse3(d, s.d_inv.data() + 9 * q);
-    }
-    // Back substitution.
-    for (int q = n - 1; q >= 0; --q) {
-      double r[3] = {s.rhs[3 * q], s.rhs[3 * q + 1], s.rhs[3 * q + 2]};
-      if (q < n - 1) {
-        const double* tb = s.unit.data() + 3 * (q + 1);
-        const double tb_v = Dot(tb, s.v_new.data() + 3 * (q + 1));
-        for (int k = 0; k < 3; ++k) r[k] += s.beta_kg[q + 1] * tb[k] * tb_v;
-      }
-      MatVec3(s.d_inv.data() + 9 * q, r, s.v_new.data() + 3 * q);
-    }
-    // Total tensions at v⁺: switch pushing segments slack and re-solve.
-    bool changed = false;
-    for (int j = 0; j < n_seg; ++j) {
-      if (!s.active[j]) continue;
-      const double* v0 = j == 0 ? in.va : s.v_new.data() + 3 * (j - 1);
-      const double* v1 = j == n_seg - 1 ? in.vb : s.v_new.data() + 3 * j;
-      const double* t = s.unit.data() + 3 * j;
-      const double dv[3] = {v1[0] - v0[0], v1[1] - v0[1], v1[2] - v0[2]};
-      if (s.tension_N[j] + b * Dot(t, dv) < 0.0) {
-        s.active[j] = false;
-        changed = true;
+        r[i] += beta_a * ta[i] * ta_y;
+        for (int k = 0; k < 3; ++k) d[3 * i + k] -= beta_a * beta_a * ta_w * ta[i] * ta[k];
       }
     }
-    if (!changed) break;
+    if (p == n_seg - 1) {
+      const double tb_vb = Dot(tb, in.vb);  // B's velocity is known
+      for (int k = 0; k < 3; ++k) r[k] += beta_b * tb[k] * tb_vb;
+    }
+    Inverse3(d, s.d_inv.data() + 9 * q);
   }
+  // Back substitution.
+  for (int q = n - 1; q >= 0; --q) {
+    double r[3] = {s.rhs[3 * q], s.rhs[3 * q + 1], s.rhs[3 * q + 2]};
+    if (q < n - 1) {
+      const double* tb = s.unit.data() + 3 * (q + 1);
+      const double tb_v = Dot(tb, s.v_new.data() + 3 * (q + 1));
+      for (int k = 0; k < 3; ++k) r[k] += s.beta_kg[q + 1] * tb[k] * tb_v;
+    }
+    MatVec3(s.d_inv.data() + 9 * q, r, s.v_new.data() + 3 * q);
+  }
+}
 
+// Segment j's total tension at the solved velocities v⁺: the explicit part plus the implicit
+// damper (c/l) t_jᵀ(v_{j+1}⁺ − v_j⁺), the ends' velocities known.
+double TotalTension_N(const LumpedSubstepInput& in, const LumpedScratch& s, int j) {
+  const double b = in.c.axial_damping_N_s / in.l_m;
+  const double* v0 = j == 0 ? in.va : s.v_new.data() + 3 * (j - 1);
+  const double* v1 = j == in.n_seg - 1 ? in.vb : s.v_new.data() + 3 * j;
+  const double* t = s.unit.data() + 3 * j;
+  const double dv[3] = {v1[0] - v0[0], v1[1] - v0[1], v1[2] - v0[2]};
+  return s.tension_N[j] + b * Dot(t, dv);
+}
+
+// Total tensions at v⁺: switches segments that would push slack; returns whether any did.
+bool SwitchPushingSegmentsSlack(const LumpedSubstepInput& in, LumpedScratch& s) {
+  bool changed = false;
+  for (int j = 0; j < in.n_seg; ++j) {
+    if (!s.active[j]) continue;
+    if (TotalTension_N(in, s, j) < 0.0) {
+      s.active[j] = false;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// The end forces and largest tension of the solved substep; slack when any segment is.
+SubstepEnds SubstepEndForces(const LumpedSubstepInput& in, const LumpedScratch& s) {
+  const int n_seg = in.n_seg;
   SubstepEnds out{};
   for (int j = 0; j < n_seg; ++j) {
     if (!s.active[j]) {
       out.slack = true;
       continue;
     }
-    const double* v0 = j == 0 ? in.va : s.v_new.data() + 3 * (j - 1);
-    const double* v1 = j == n_seg - 1 ? in.vb : s.v_new.data() + 3 * j;
     const double* t = s.unit.data() + 3 * j;
-    const double dv[3] = {v1[0] - v0[0], v1[1] - v0[1], v1[2] - v0[2]};
-    const double tension_N = std::max(0.0, s.tension_N[j] + b * Dot(t, dv));
+    const double tension_N = std::max(0.0, TotalTension_N(in, s, j));
     out.max_tension_N = std::max(out.max_tension_N, tension_N);
     for (int k = 0; k < 3; ++k) {
       if (j == 0) out.force_on_a_N[k] = tension_N * t[k];
       if (j == n_seg - 1) out.force_on_b_N[k] = -tension_N * t[k];
     }
   }
+  return out;
+}
+
+// (nodes x, v at the substep start; ends; l, l̇) => x, v after one substep, end forces.
+// Semi-implicit Euler with the axial damper implicit:
+//   M_p (v_p⁺ − v_p) = h [F_p − T_{p−1} t_{p−1} + T_p t_p],   x_p⁺ = x_p + h v_p⁺,
+//   T_j = EA ε_j − c (1 + ε_j) l̇/l + (c/l) t_jᵀ(v_{j+1}⁺ − v_j⁺)   (segments taut at the start).
+// The damper makes a block-tridiagonal SPD system with rank-one couplings −h(c/l) t tᵀ, solved
+// by block Thomas in O(N). A segment whose total T⁺ would be negative is switched slack (T = 0)
+// and the system re-solved, so no segment ever pushes; the active set only shrinks, so this ends
+// after at most N solves (usually one).
+SubstepEnds LumpedSubstep(const LumpedSubstepInput& in, double* x, double* v, LumpedScratch& s) {
+  const int n = in.n_seg - 1;
+  SegmentTensions(in, x, s);
+  NodeLoadsAndMasses(in, x, v, s);
+  for (int solve = 0; solve <= in.n_seg; ++solve) {
+    SolveNodeVelocities(in, v, s);
+    if (!SwitchPushingSegmentsSlack(in, s)) break;
+  }
+  const SubstepEnds out = SubstepEndForces(in, s);
   for (int i = 0; i < 3 * n; ++i) {
     v[i] = s.v_new[i];
-    x[i] += h * v[i];
+    x[i] += in.h_s * v[i];
   }
   return out;
+}
+
+// What a macro step's substeps hand the end-of-step forces: the ends' impulses (N·s), the
+// largest segment tension, whether any segment went slack.
+struct StepTotals {
+  double impulse_a[3] = {0.0, 0.0, 0.0}, impulse_b[3] = {0.0, 0.0, 0.0};
+  double max_tension_N = 0.0;
+  bool slack = false;
+};
+
+// Massless chord (N = 0) or one segment (N = 1): mean force by the midpoint rule.
+StepTotals ChordStep(const HoistLineConfig& c, const LineEnds& ends, const Winch& winch,
+                     double dt_s) {
+  const double l_scale = c.segments == 0 ? 1.0 : 1.0 / c.segments;
+  double pa[3], pb[3];
+  EndPoint(ends.a_pos_m, ends.a_vel_m_per_s, 0.5 * dt_s, pa);
+  EndPoint(ends.b_pos_m, ends.b_vel_m_per_s, 0.5 * dt_s, pb);
+  const SegmentState mid =
+      Segment(pa, ends.a_vel_m_per_s, pb, ends.b_vel_m_per_s, winch.Length(0.5 * dt_s) * l_scale,
+              winch.Rate(0.5 * dt_s) * l_scale, c.axial_stiffness_N, c.axial_damping_N_s);
+  StepTotals t;
+  t.slack = mid.slack;
+  t.max_tension_N = mid.tension_N;
+  for (int k = 0; k < 3; ++k) {
+    t.impulse_a[k] = mid.tension_N * mid.unit[k] * dt_s;
+    t.impulse_b[k] = -mid.tension_N * mid.unit[k] * dt_s;
+  }
+  return t;
+}
+
+// N ≥ 2 segments: `substeps` equal substeps of the lumped nodes (x, v updated in place).
+StepTotals LumpedStep(const HoistLineConfig& c, const LineEnds& ends, const Winch& winch,
+                      double dt_s, int substeps, double* x, double* v) {
+  const int n_seg = c.segments;
+  const double h = dt_s / substeps;
+  LumpedScratch scratch;  // stack only: no allocation in the step
+  StepTotals t;
+  for (int step = 0; step < substeps; ++step) {
+    const double tau = step * h;
+    double pa[3], pb[3];
+    EndPoint(ends.a_pos_m, ends.a_vel_m_per_s, tau, pa);
+    EndPoint(ends.b_pos_m, ends.b_vel_m_per_s, tau, pb);
+    const LumpedSubstepInput in{c,
+                                n_seg,
+                                h,
+                                winch.Length(tau) / n_seg,
+                                winch.Rate(tau) / n_seg,
+                                pa,
+                                pb,
+                                ends.a_vel_m_per_s,
+                                ends.b_vel_m_per_s};
+    const SubstepEnds out = LumpedSubstep(in, x, v, scratch);
+    t.slack = t.slack || out.slack;
+    t.max_tension_N = std::max(t.max_tension_N, out.max_tension_N);
+    for (int k = 0; k < 3; ++k) {
+      t.impulse_a[k] += out.force_on_a_N[k] * h;
+      t.impulse_b[k] += out.force_on_b_N[k] * h;
+    }
+  }
+  return t;
+}
+
+// End-of-step forces on A and B from the end segments at t + dt (n nodes x, v), the mean forces
+// from the step's impulses, and the end half-segments' weight => *r; the end segments' tension
+// and slack join *totals.
+void EndOfStepForces(const HoistLineConfig& c, const LineEnds& ends, const Winch& winch,
+                     double dt_s, int n, const double* x, const double* v, StepTotals* totals,
+                     LineStepResult* r) {
+  const int n_seg = c.segments;
+  const double ea = c.axial_stiffness_N, damping = c.axial_damping_N_s;
+  const double l_scale = n_seg == 0 ? 1.0 : 1.0 / n_seg;
+  const double l = winch.Length(dt_s) * l_scale;
+  const double l_dot = winch.Rate(dt_s) * l_scale;
+  double pa[3], pb[3];
+  EndPoint(ends.a_pos_m, ends.a_vel_m_per_s, dt_s, pa);
+  EndPoint(ends.b_pos_m, ends.b_vel_m_per_s, dt_s, pb);
+  const double* below_a = n > 0 ? x : pb;
+  const double* below_a_vel = n > 0 ? v : ends.b_vel_m_per_s;
+  const double* above_b = n > 0 ? x + 3 * (n - 1) : pa;
+  const double* above_b_vel = n > 0 ? v + 3 * (n - 1) : ends.a_vel_m_per_s;
+  const SegmentState top =
+      Segment(pa, ends.a_vel_m_per_s, below_a, below_a_vel, l, l_dot, ea, damping);
+  const SegmentState bottom =
+      Segment(above_b, above_b_vel, pb, ends.b_vel_m_per_s, l, l_dot, ea, damping);
+  totals->slack = totals->slack || top.slack || bottom.slack;
+  totals->max_tension_N = std::max({totals->max_tension_N, top.tension_N, bottom.tension_N});
+  r->tension_top_N = top.tension_N;
+  r->tension_bottom_N = bottom.tension_N;
+  // The end half-segments' (submerged) weight hangs on A and B (N ≥ 1).
+  const auto wet = [&](double z_m) { return c.hydrodynamics && z_m < c.water_surface_z_m; };
+  double half_weight_a_N = 0.0, half_weight_b_N = 0.0;
+  if (n_seg > 0) {
+    const double half_m = 0.5 * l;
+    const double rope_area_m2 = 0.25 * kPi * c.diameter_m * c.diameter_m;
+    const double buoyancy_per_m = c.water_density_kg_per_m3 * rope_area_m2;
+    const double g = c.gravity_m_per_s2;
+    half_weight_a_N =
+        (c.mass_per_length_kg_per_m - (wet(pa[2]) ? buoyancy_per_m : 0.0)) * g * half_m;
+    half_weight_b_N =
+        (c.mass_per_length_kg_per_m - (wet(pb[2]) ? buoyancy_per_m : 0.0)) * g * half_m;
+  }
+  for (int k = 0; k < 3; ++k) {
+    r->force_on_a_N[k] = top.tension_N * top.unit[k];
+    r->force_on_b_N[k] = -bottom.tension_N * bottom.unit[k];
+    r->mean_force_on_a_N[k] = totals->impulse_a[k] / dt_s;
+    r->mean_force_on_b_N[k] = totals->impulse_b[k] / dt_s;
+  }
+  r->force_on_a_N[2] -= half_weight_a_N;
+  r->force_on_b_N[2] -= half_weight_b_N;
+  r->mean_force_on_a_N[2] -= half_weight_a_N;
+  r->mean_force_on_b_N[2] -= half_weight_b_N;
 }
 
 }  // namespace
@@ -390,113 +540,26 @@ LineStepResult HoistLine::Advance(const LineEnds& ends, double dt_s,
     return r;
   }
 
-  const int n_seg = c.segments;
   const int n = node_count();
-  const double ea = c.axial_stiffness_N, damping = c.axial_damping_N_s;
-  const double g = c.gravity_m_per_s2;
   const Winch winch{std::clamp(state.back(), c.min_length_m, c.max_length_m),
                     ends.payout_speed_m_per_s, c.min_length_m, c.max_length_m};
   const double length_end_m = winch.Length(dt_s);
-  const double rope_area_m2 = 0.25 * kPi * c.diameter_m * c.diameter_m;
-  const auto wet = [&](double z_m) { return c.hydrodynamics && z_m < c.water_surface_z_m; };
-  double max_tension_N = 0.0;
-  bool slack = false;
-
   double* x = state.data();          // node positions x_1..x_{N−1}
   double* v = state.data() + 3 * n;  // node velocities
-  double impulse_a[3] = {0.0, 0.0, 0.0}, impulse_b[3] = {0.0, 0.0, 0.0};
-
+  StepTotals totals;
   if (n == 0) {
-    // Massless chord (N = 0) or one segment (N = 1): mean force by the midpoint rule.
-    const double l_scale = n_seg == 0 ? 1.0 : 1.0 / n_seg;
-    double pa[3], pb[3];
-    EndPoint(ends.a_pos_m, ends.a_vel_m_per_s, 0.5 * dt_s, pa);
-    EndPoint(ends.b_pos_m, ends.b_vel_m_per_s, 0.5 * dt_s, pb);
-    const SegmentState mid =
-        Segment(pa, ends.a_vel_m_per_s, pb, ends.b_vel_m_per_s, winch.Length(0.5 * dt_s) * l_scale,
-                winch.Rate(0.5 * dt_s) * l_scale, ea, damping);
-    slack = mid.slack;
-    max_tension_N = mid.tension_N;
-    for (int k = 0; k < 3; ++k) {
-      impulse_a[k] = mid.tension_N * mid.unit[k] * dt_s;
-      impulse_b[k] = -mid.tension_N * mid.unit[k] * dt_s;
-    }
+    totals = ChordStep(c, ends, winch, dt_s);
     r.substeps = 1;
   } else {
-    const int substeps = SubstepsFor(std::min(winch.length0_m, length_end_m), dt_s);
-    const double h = dt_s / substeps;
-    LumpedScratch scratch;  // stack only: no allocation in the step
-    for (int step = 0; step < substeps; ++step) {
-      const double tau = step * h;
-      double pa[3], pb[3];
-      EndPoint(ends.a_pos_m, ends.a_vel_m_per_s, tau, pa);
-      EndPoint(ends.b_pos_m, ends.b_vel_m_per_s, tau, pb);
-      const LumpedSubstepInput in{c,
-                                  n_seg,
-                                  h,
-                                  winch.Length(tau) / n_seg,
-                                  winch.Rate(tau) / n_seg,
-                                  pa,
-                                  pb,
-                                  ends.a_vel_m_per_s,
-                                  ends.b_vel_m_per_s};
-      const SubstepEnds out = LumpedSubstep(in, x, v, scratch);
-      slack = slack || out.slack;
-      max_tension_N = std::max(max_tension_N, out.max_tension_N);
-      for (int k = 0; k < 3; ++k) {
-        impulse_a[k] += out.force_on_a_N[k] * h;
-        impulse_b[k] += out.force_on_b_N[k] * h;
-      }
-    }
-    r.substeps = substeps;
+    r.substeps = SubstepsFor(std::min(winch.length0_m, length_end_m), dt_s);
+    totals = LumpedStep(c, ends, winch, dt_s, r.substeps, x, v);
   }
   state[6 * n] = length_end_m;
-
-  // End-of-step forces from the end segments at t + dt.
-  {
-    const double l_scale = n_seg == 0 ? 1.0 : 1.0 / n_seg;
-    const double l = length_end_m * l_scale;
-    const double l_dot = winch.Rate(dt_s) * l_scale;
-    double pa[3], pb[3];
-    EndPoint(ends.a_pos_m, ends.a_vel_m_per_s, dt_s, pa);
-    EndPoint(ends.b_pos_m, ends.b_vel_m_per_s, dt_s, pb);
-    const double* below_a = n > 0 ? x : pb;
-    const double* below_a_vel = n > 0 ? v : ends.b_vel_m_per_s;
-    const double* above_b = n > 0 ? x + 3 * (n - 1) : pa;
-    const double* above_b_vel = n > 0 ? v + 3 * (n - 1) : ends.a_vel_m_per_s;
-    const SegmentState top =
-        Segment(pa, ends.a_vel_m_per_s, below_a, below_a_vel, l, l_dot, ea, damping);
-    const SegmentState bottom =
-        Segment(above_b, above_b_vel, pb, ends.b_vel_m_per_s, l, l_dot, ea, damping);
-    slack = slack || top.slack || bottom.slack;
-    max_tension_N = std::max({max_tension_N, top.tension_N, bottom.tension_N});
-    r.tension_top_N = top.tension_N;
-    r.tension_bottom_N = bottom.tension_N;
-    // The end half-segments' (submerged) weight hangs on A and B (N ≥ 1).
-    double half_weight_a_N = 0.0, half_weight_b_N = 0.0;
-    if (n_seg > 0) {
-      const double half_m = 0.5 * l;
-      const double buoyancy_per_m = c.water_density_kg_per_m3 * rope_area_m2;
-      half_weight_a_N =
-          (c.mass_per_length_kg_per_m - (wet(pa[2]) ? buoyancy_per_m : 0.0)) * g * half_m;
-      half_weight_b_N =
-          (c.mass_per_length_kg_per_m - (wet(pb[2]) ? buoyancy_per_m : 0.0)) * g * half_m;
-    }
-    for (int k = 0; k < 3; ++k) {
-      r.force_on_a_N[k] = top.tension_N * top.unit[k];
-      r.force_on_b_N[k] = -bottom.tension_N * bottom.unit[k];
-      r.mean_force_on_a_N[k] = impulse_a[k] / dt_s;
-      r.mean_force_on_b_N[k] = impulse_b[k] / dt_s;
-    }
-    r.force_on_a_N[2] -= half_weight_a_N;
-    r.force_on_b_N[2] -= half_weight_b_N;
-    r.mean_force_on_a_N[2] -= half_weight_a_N;
-    r.mean_force_on_b_N[2] -= half_weight_b_N;
-  }
-  r.max_tension_N = max_tension_N;
+  EndOfStepForces(c, ends, winch, dt_s, n, x, v, &totals, &r);
+  r.max_tension_N = totals.max_tension_N;
   r.unstretched_length_m = length_end_m;
-  r.slack = slack;
-  r.snap = max_tension_N >= c.snap_tension_N;
+  r.slack = totals.slack;
+  r.snap = totals.max_tension_N >= c.snap_tension_N;
   r.non_finite = !(AllFinite(r.force_on_a_N, 3) && AllFinite(r.force_on_b_N, 3) &&
                    AllFinite(r.mean_force_on_a_N, 3) && AllFinite(r.mean_force_on_b_N, 3) &&
                    AllFinite(state.data(), state.size()));

@@ -61,16 +61,18 @@ std::string Hint(const std::string& given, const std::vector<std::string>& candi
   return s ? " (did you mean " + *s + "?)" : "";
 }
 
-// Leaves of a table in file order; a non-empty sub-table is descended into.
-std::vector<Leaf> Leaves(const toml::table& table) {
+// Leaves of a table in file order; a non-empty sub-table is descended into unless
+// `is_leaf_table` says it is one leaf.
+template <class IsLeafTable>
+std::vector<Leaf> LeavesWhere(const toml::table& table, IsLeafTable is_leaf_table) {
   std::vector<Leaf> out;
-  const auto walk = [&out](const auto& self, const toml::table& t,
-                           const std::string& prefix) -> void {
+  const auto walk = [&out, &is_leaf_table](const auto& self, const toml::table& t,
+                                           const std::string& prefix) -> void {
     for (const auto& [k, v] : t) {
       const std::string key =
           prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
       const toml::table* sub = v.as_table();
-      if (sub && !sub->empty())
+      if (sub && !sub->empty() && !is_leaf_table(*sub))
         self(self, *sub, key);
       else
         out.push_back({key, &v});
@@ -83,6 +85,10 @@ std::vector<Leaf> Leaves(const toml::table& table) {
     return std::pair(pa.line, pa.column) < std::pair(pb.line, pb.column);
   });
   return out;
+}
+
+std::vector<Leaf> Leaves(const toml::table& table) {
+  return LeavesWhere(table, [](const toml::table&) { return false; });
 }
 
 // The node as a TOML value; empty for dates and times, which no scenario key takes.
@@ -263,26 +269,7 @@ struct SampledDimension {
 
 // Leaves of [sample.keys] / [sample.factors]: a table holding "dist" is one leaf.
 std::vector<Leaf> DistributionLeaves(const toml::table& table) {
-  std::vector<Leaf> out;
-  const auto walk = [&out](const auto& self, const toml::table& t,
-                           const std::string& prefix) -> void {
-    for (const auto& [k, v] : t) {
-      const std::string key =
-          prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-      const toml::table* sub = v.as_table();
-      if (sub && !sub->empty() && !sub->contains("dist"))
-        self(self, *sub, key);
-      else
-        out.push_back({key, &v});
-    }
-  };
-  walk(walk, table, "");
-  std::stable_sort(out.begin(), out.end(), [](const Leaf& a, const Leaf& b) {
-    const auto& pa = a.node->source().begin;
-    const auto& pb = b.node->source().begin;
-    return std::pair(pa.line, pa.column) < std::pair(pb.line, pb.column);
-  });
-  return out;
+  return LeavesWhere(table, [](const toml::table& t) { return t.contains("dist"); });
 }
 
 double NumberField(const std::string& file, const std::string& where, const toml::table& t,
@@ -543,19 +530,10 @@ SampleDesign ParseSample(const std::string& file, const toml::node& node, Loader
   return design;
 }
 
-}  // namespace
-
-std::vector<std::string> CaseOverrides(const SweepDefinition& sweep, const SweepCase& c) {
-  std::vector<std::string> out = sweep.set_overrides;
-  for (const auto& p : c.params) out.push_back(p.key + "=" + p.toml);
-  return out;
-}
-
-SweepDefinition ParseSweep(const std::string& toml_text, const std::string& source_name,
-                           const ScenarioSchema& schema) {
-  toml::table root;
+// The sweep file's TOML; a syntax error as "file:line:column: problem" on one line.
+toml::table ParseSweepToml(const std::string& toml_text, const std::string& source_name) {
   try {
-    root = toml::parse(toml_text, source_name);
+    return toml::parse(toml_text, source_name);
   } catch (const toml::parse_error& e) {
     const auto& p = e.source().begin;
     std::string text = source_name + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
@@ -563,48 +541,61 @@ SweepDefinition ParseSweep(const std::string& toml_text, const std::string& sour
     std::replace(text.begin(), text.end(), '\n', ' ');
     throw ScenarioError(text);
   }
-  const std::string& file = source_name;
-  Loader loader(file, schema);
+}
+
+void CheckTopKeys(const std::string& file, const toml::table& root) {
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(kTopKeys.begin(), kTopKeys.end(), key) == kTopKeys.end())
       Fail(file, key,
            "unknown sweep key" + Hint(key, kTopKeys) + " (valid: " + JoinNames(kTopKeys) + ")");
   }
+}
 
-  SweepDefinition sweep;
-  sweep.source_file = file;
-  sweep.name = std::filesystem::path(file).stem().string();
+// base, name and timeseries => *sweep (its source file already set).
+void ParseHeader(const std::string& file, const toml::table& root, SweepDefinition* sweep) {
+  sweep->name = std::filesystem::path(file).stem().string();
   const toml::node* base = root.get("base");
   if (!base)
     Fail(file, "base",
          "missing: the base scenario file, relative to this file (e.g. base = "
          "\"crane_jonswap.toml\")");
   if (!base->is_string()) Fail(file, "base", "expected a string: the base scenario file");
-  sweep.base_file = ResolvePath(file, base->as_string()->get());
+  sweep->base_file = ResolvePath(file, base->as_string()->get());
   if (const toml::node* name = root.get("name")) {
     if (!name->is_string() || !FileSafeName(name->as_string()->get()))
       Fail(file, "name",
            "expected a non-empty string of letters, digits, '.', '_', '-' (it names "
            "the output folder)");
-    sweep.name = name->as_string()->get();
+    sweep->name = name->as_string()->get();
   }
   if (const toml::node* ts = root.get("timeseries")) {
     if (!ts->is_boolean()) Fail(file, "timeseries", "expected a boolean (true or false)");
-    sweep.timeseries = ts->as_boolean()->get();
+    sweep->timeseries = ts->as_boolean()->get();
   }
+}
 
+// [set] => sweep->set_overrides; returns its keys.
+std::set<std::string> ParseSet(const std::string& file, const toml::table& root, Loader& loader,
+                               SweepDefinition* sweep) {
   std::set<std::string> set_keys;
   if (const toml::node* set = root.get("set")) {
     for (const Leaf& leaf : Leaves(TableOrFail(file, *set, "set", "scenario keys"))) {
       const SweepParameter p = loader.Parameter(leaf.key, "set." + leaf.key, *leaf.node);
-      sweep.set_overrides.push_back(p.key + "=" + p.toml);
+      sweep->set_overrides.push_back(p.key + "=" + p.toml);
       set_keys.insert(p.key);
     }
   }
+  return set_keys;
+}
 
-  // Grid: one list of values per key; cases are the product, first key slowest.
-  std::vector<std::vector<SweepParameter>> axes;
+using ParameterLists = std::vector<std::vector<SweepParameter>>;
+
+// [grid]: one list of values per key (appended to sweep->parameter_keys); the cases are their
+// product, first key slowest.
+ParameterLists ParseGrid(const std::string& file, const toml::table& root, Loader& loader,
+                         const std::set<std::string>& set_keys, SweepDefinition* sweep) {
+  ParameterLists axes;
   if (const toml::node* grid = root.get("grid")) {
     for (const Leaf& leaf : Leaves(TableOrFail(file, *grid, "grid", "scenario keys"))) {
       const std::string where = "grid." + leaf.key;
@@ -619,74 +610,87 @@ SweepDefinition ParseSweep(const std::string& toml_text, const std::string& sour
         if (!seen.insert(p.text).second) Fail(file, where, "value " + p.toml + " given twice");
         axis.push_back(std::move(p));
       }
-      sweep.parameter_keys.push_back(leaf.key);
+      sweep->parameter_keys.push_back(leaf.key);
       axes.push_back(std::move(axis));
     }
   }
+  return axes;
+}
 
-  std::vector<std::vector<SweepParameter>> explicit_cases;
-  if (const toml::node* cases = root.get("cases")) {
-    const toml::array* list = cases->as_array();
-    if (!list || list->empty())
-      Fail(file, "cases", "expected a non-empty array of tables ([[cases]] sections)");
-    for (std::size_t i = 0; i < list->size(); ++i) {
-      const std::string where = "cases[" + std::to_string(i) + "]";
-      std::vector<SweepParameter> params;
-      for (const Leaf& leaf : Leaves(TableOrFail(file, (*list)[i], where, "scenario keys"))) {
-        const std::string key_where = where + "." + leaf.key;
-        const auto in_grid =
-            std::find(sweep.parameter_keys.begin(),
-                      sweep.parameter_keys.begin() + static_cast<long>(axes.size()), leaf.key);
-        if (in_grid != sweep.parameter_keys.begin() + static_cast<long>(axes.size()))
-          Fail(file, key_where, "also a grid key (a case may not override the grid)");
-        if (set_keys.count(leaf.key)) Fail(file, key_where, "also given in [set]");
-        params.push_back(loader.Parameter(leaf.key, key_where, *leaf.node));
-        if (std::find(sweep.parameter_keys.begin(), sweep.parameter_keys.end(), leaf.key) ==
-            sweep.parameter_keys.end())
-          sweep.parameter_keys.push_back(leaf.key);
-      }
-      explicit_cases.push_back(std::move(params));
+// [[cases]]: the parameters of each explicit case; keys new to sweep->parameter_keys (whose first
+// `grid_keys` are the grid's) are appended.
+ParameterLists ParseExplicitCases(const std::string& file, const toml::table& root, Loader& loader,
+                                  const std::set<std::string>& set_keys, std::size_t grid_keys,
+                                  SweepDefinition* sweep) {
+  ParameterLists explicit_cases;
+  const toml::node* cases = root.get("cases");
+  if (!cases) return explicit_cases;
+  const toml::array* list = cases->as_array();
+  if (!list || list->empty())
+    Fail(file, "cases", "expected a non-empty array of tables ([[cases]] sections)");
+  std::vector<std::string>& keys = sweep->parameter_keys;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string where = "cases[" + std::to_string(i) + "]";
+    std::vector<SweepParameter> params;
+    for (const Leaf& leaf : Leaves(TableOrFail(file, (*list)[i], where, "scenario keys"))) {
+      const std::string key_where = where + "." + leaf.key;
+      const auto grid_end = keys.begin() + static_cast<long>(grid_keys);
+      if (std::find(keys.begin(), grid_end, leaf.key) != grid_end)
+        Fail(file, key_where, "also a grid key (a case may not override the grid)");
+      if (set_keys.count(leaf.key)) Fail(file, key_where, "also given in [set]");
+      params.push_back(loader.Parameter(leaf.key, key_where, *leaf.node));
+      if (std::find(keys.begin(), keys.end(), leaf.key) == keys.end()) keys.push_back(leaf.key);
     }
+    explicit_cases.push_back(std::move(params));
   }
+  return explicit_cases;
+}
 
-  std::optional<SampleDesign> design;
-  if (const toml::node* sample = root.get("sample")) {
-    design = ParseSample(file, *sample, loader, schema, sweep, set_keys);
-    sweep.sample = design->spec;
-  }
-  if (design)
-    sweep.parameter_keys.insert(sweep.parameter_keys.end(), design->spec.keys.begin(),
-                                design->spec.keys.end());
-  const std::size_t per_sample = design ? design->spec.count : 1;
-
+// The number of grid cells; fails when grid × cases × samples exceeds kMaxCases.
+std::size_t CheckedGridCells(const std::string& file, const ParameterLists& axes,
+                             std::size_t per_grid, std::size_t per_sample) {
   std::size_t grid_cases = 1;
   for (const auto& axis : axes) {
     if (grid_cases > kMaxCases / axis.size())
       Fail(file, "grid", "more than " + std::to_string(kMaxCases) + " cases");
     grid_cases *= axis.size();
   }
-  const std::size_t per_grid = std::max<std::size_t>(1, explicit_cases.size());
   if (grid_cases > kMaxCases / per_grid)
     Fail(file, "cases", "more than " + std::to_string(kMaxCases) + " cases");
   if (grid_cases * per_grid > kMaxCases / per_sample)
     Fail(file, "sample.count", "more than " + std::to_string(kMaxCases) + " cases");
+  return grid_cases;
+}
 
+// The grid cell g's parameters: axis a's value (g / Π_{b>a} |axis b|) mod |axis a|.
+std::vector<SweepParameter> GridCell(const ParameterLists& axes, std::size_t g) {
+  std::vector<SweepParameter> grid_params;
+  std::size_t rest = g;
+  for (std::size_t a = axes.size(); a-- > 0;) {
+    grid_params.insert(grid_params.begin(), axes[a][rest % axes[a].size()]);
+    rest /= axes[a].size();
+  }
+  return grid_params;
+}
+
+// grid × explicit cases × samples => sweep->cases, with their ids; fails on two equal cases.
+void ExpandCases(const std::string& file, const ParameterLists& axes,
+                 const ParameterLists& explicit_cases, const std::optional<SampleDesign>& design,
+                 SweepDefinition* sweep) {
+  const std::size_t per_sample = design ? design->spec.count : 1;
+  const std::size_t per_grid = std::max<std::size_t>(1, explicit_cases.size());
+  const std::size_t grid_cases = CheckedGridCells(file, axes, per_grid, per_sample);
   std::map<std::string, std::size_t> ids;
   for (std::size_t g = 0; g < grid_cases; ++g) {
-    std::vector<SweepParameter> grid_params;
-    std::size_t rest = g;
-    for (std::size_t a = axes.size(); a-- > 0;) {
-      grid_params.insert(grid_params.begin(), axes[a][rest % axes[a].size()]);
-      rest /= axes[a].size();
-    }
+    const std::vector<SweepParameter> grid_params = GridCell(axes, g);
     for (std::size_t e = 0; e < per_grid * per_sample; ++e) {
       SweepCase c;
-      c.index = sweep.cases.size();
+      c.index = sweep->cases.size();
       std::vector<SweepParameter> params = grid_params;
       if (!explicit_cases.empty())
         params.insert(params.end(), explicit_cases[e / per_sample].begin(),
                       explicit_cases[e / per_sample].end());
-      for (const auto& key : sweep.parameter_keys)  // parameter_keys order
+      for (const auto& key : sweep->parameter_keys)  // parameter_keys order
         for (const auto& p : params)
           if (p.key == key) c.params.push_back(p);
       if (design) {
@@ -703,55 +707,88 @@ SweepDefinition ParseSweep(const std::string& toml_text, const std::string& sour
              explicit_cases.empty() ? "grid" : "cases[" + std::to_string(e / per_sample) + "]",
              "case " + std::to_string(c.index) + " has the same parameters as case " +
                  std::to_string(it->second) + " (id " + c.id + ")");
-      sweep.cases.push_back(std::move(c));
+      sweep->cases.push_back(std::move(c));
     }
   }
+}
 
-  if (const toml::node* op = root.get("operability")) {
-    const toml::table& t = TableOrFail(file, *op, "operability", "criteria, combine and scatter");
-    for (const auto& [k, v] : t) {
-      const std::string key(k.str());
-      if (std::find(kOperabilityKeys.begin(), kOperabilityKeys.end(), key) ==
-          kOperabilityKeys.end())
-        Fail(file, "operability." + key,
-             "unknown key" + Hint(key, kOperabilityKeys) +
-                 " (valid: " + JoinNames(kOperabilityKeys) + ")");
-    }
-    OperabilitySpec spec;
-    const toml::node* criteria = t.get("criteria");
-    if (!criteria)
-      Fail(file, "operability.criteria",
-           "missing: an array of conditions, e.g. [\"payload_heave_p2p_m <= 0.2\"]");
-    spec.criteria = StringList(file, *criteria, "operability.criteria", "conditions");
-    if (spec.criteria.empty())
-      Fail(file, "operability.criteria", "expected at least one condition");
-    const std::vector<std::string> columns = CriterionColumns(sweep.parameter_keys);
-    for (std::size_t i = 0; i < spec.criteria.size(); ++i) {
-      try {
-        ParseCriterion(spec.criteria[i], columns);
-      } catch (const std::invalid_argument& e) {
-        Fail(file, "operability.criteria[" + std::to_string(i) + "]", e.what());
-      }
-    }
-    if (const toml::node* combine = t.get("combine")) {
-      spec.combine_keys = StringList(file, *combine, "operability.combine", "parameter keys");
-      for (std::size_t i = 0; i < spec.combine_keys.size(); ++i) {
-        const std::string& key = spec.combine_keys[i];
-        if (std::find(sweep.parameter_keys.begin(), sweep.parameter_keys.end(), key) ==
-            sweep.parameter_keys.end())
-          Fail(file, "operability.combine[" + std::to_string(i) + "]",
-               "\"" + key + "\" is not a grid or case key" + Hint(key, sweep.parameter_keys) +
-                   " (valid: " + JoinNames(sweep.parameter_keys) + ")");
-      }
-    }
-    if (const toml::node* scatter = t.get("scatter")) {
-      if (!scatter->is_string())
-        Fail(file, "operability.scatter",
-             "expected a string: a scatter table CSV, relative to this file");
-      spec.scatter_path = ResolvePath(file, scatter->as_string()->get());
-    }
-    sweep.operability = spec;
+// [operability]: criteria over the results columns, the keys to combine, the scatter table.
+OperabilitySpec ParseOperability(const std::string& file, const toml::node& node,
+                                 const SweepDefinition& sweep) {
+  const toml::table& t = TableOrFail(file, node, "operability", "criteria, combine and scatter");
+  for (const auto& [k, v] : t) {
+    const std::string key(k.str());
+    if (std::find(kOperabilityKeys.begin(), kOperabilityKeys.end(), key) == kOperabilityKeys.end())
+      Fail(file, "operability." + key,
+           "unknown key" + Hint(key, kOperabilityKeys) + " (valid: " + JoinNames(kOperabilityKeys) +
+               ")");
   }
+  OperabilitySpec spec;
+  const toml::node* criteria = t.get("criteria");
+  if (!criteria)
+    Fail(file, "operability.criteria",
+         "missing: an array of conditions, e.g. [\"payload_heave_p2p_m <= 0.2\"]");
+  spec.criteria = StringList(file, *criteria, "operability.criteria", "conditions");
+  if (spec.criteria.empty()) Fail(file, "operability.criteria", "expected at least one condition");
+  const std::vector<std::string> columns = CriterionColumns(sweep.parameter_keys);
+  for (std::size_t i = 0; i < spec.criteria.size(); ++i) {
+    try {
+      ParseCriterion(spec.criteria[i], columns);
+    } catch (const std::invalid_argument& e) {
+      Fail(file, "operability.criteria[" + std::to_string(i) + "]", e.what());
+    }
+  }
+  if (const toml::node* combine = t.get("combine")) {
+    spec.combine_keys = StringList(file, *combine, "operability.combine", "parameter keys");
+    for (std::size_t i = 0; i < spec.combine_keys.size(); ++i) {
+      const std::string& key = spec.combine_keys[i];
+      if (std::find(sweep.parameter_keys.begin(), sweep.parameter_keys.end(), key) ==
+          sweep.parameter_keys.end())
+        Fail(file, "operability.combine[" + std::to_string(i) + "]",
+             "\"" + key + "\" is not a grid or case key" + Hint(key, sweep.parameter_keys) +
+                 " (valid: " + JoinNames(sweep.parameter_keys) + ")");
+    }
+  }
+  if (const toml::node* scatter = t.get("scatter")) {
+    if (!scatter->is_string())
+      Fail(file, "operability.scatter",
+           "expected a string: a scatter table CSV, relative to this file");
+    spec.scatter_path = ResolvePath(file, scatter->as_string()->get());
+  }
+  return spec;
+}
+
+}  // namespace
+
+std::vector<std::string> CaseOverrides(const SweepDefinition& sweep, const SweepCase& c) {
+  std::vector<std::string> out = sweep.set_overrides;
+  for (const auto& p : c.params) out.push_back(p.key + "=" + p.toml);
+  return out;
+}
+
+SweepDefinition ParseSweep(const std::string& toml_text, const std::string& source_name,
+                           const ScenarioSchema& schema) {
+  const toml::table root = ParseSweepToml(toml_text, source_name);
+  const std::string& file = source_name;
+  Loader loader(file, schema);
+  CheckTopKeys(file, root);
+  SweepDefinition sweep;
+  sweep.source_file = file;
+  ParseHeader(file, root, &sweep);
+  const std::set<std::string> set_keys = ParseSet(file, root, loader, &sweep);
+  const ParameterLists axes = ParseGrid(file, root, loader, set_keys, &sweep);
+  const ParameterLists explicit_cases =
+      ParseExplicitCases(file, root, loader, set_keys, axes.size(), &sweep);
+  std::optional<SampleDesign> design;
+  if (const toml::node* sample = root.get("sample")) {
+    design = ParseSample(file, *sample, loader, schema, sweep, set_keys);
+    sweep.sample = design->spec;
+    sweep.parameter_keys.insert(sweep.parameter_keys.end(), design->spec.keys.begin(),
+                                design->spec.keys.end());
+  }
+  ExpandCases(file, axes, explicit_cases, design, &sweep);
+  if (const toml::node* op = root.get("operability"))
+    sweep.operability = ParseOperability(file, *op, sweep);
   if (const toml::node* plot = root.get("plot")) sweep.plot = ParsePlot(file, *plot, sweep);
   return sweep;
 }

@@ -9,47 +9,20 @@
 #include <sstream>
 #include <string>
 
+#include "tests/app/cli_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int status;
-  std::string err;
-};
-
-// Runs `ahcsim <args>`; stderr captured.
-Result Ahcsim(const std::string& args) {
-  // CTest runs tests in parallel processes: every name carries the pid and a counter.
-  static int calls = 0;
-  const fs::path err =
-      fs::temp_directory_path() /
-      ("ahcsim_cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(calls++) + ".txt");
-  const std::string cmd = std::string(AHCSIM_BINARY) + " " + args + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using namespace ahcsim::cli_test;  // Ahcsim, CliResult, Slurp
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("ahcsim_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
+  return ahcsim::cli_test::FreshDir("cli", name);
 }
 
 TEST(Cli, RunWritesTimeseriesAndSummaryWithContractColumns) {
   const fs::path dir = FreshDir("columns");
-  const Result r = Ahcsim("run scenarios/bench_spool_sine.toml --quiet -o " + dir.string());
+  const CliResult r = Ahcsim("run scenarios/bench_spool_sine.toml --quiet -o " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream csv(dir / "timeseries.csv");
   std::string header;
@@ -99,7 +72,7 @@ class CliRefuses : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliRefuses, WithStatus2TheKeyNamedAndNoOutput) {
   const fs::path dir = FreshDir("bad");
-  const Result r = Ahcsim(GetParam().args + " -q -o " + dir.string());
+  const CliResult r = Ahcsim(GetParam().args + " -q -o " + dir.string());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find(GetParam().expected_in_message), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;

@@ -16,43 +16,17 @@
 
 #include "app/build.h"
 #include "converge/levels.h"
+#include "tests/app/cli_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
-
-struct Result {
-  int status;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using namespace ahcsim::cli_test;  // Ahcsim, CliResult, Slurp
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("ahcsim_converge_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
+  return ahcsim::cli_test::FreshDir("converge", name);
 }
-
-// Runs `ahcsim <args>` from the source folder; stdout and stderr captured.
-Result Ahcsim(const std::string& args) {
-  static int calls = 0;
-  const std::string stem =
-      (fs::temp_directory_path() /
-       ("ahcsim_converge_io_" + std::to_string(::getpid()) + "_" + std::to_string(calls++)))
-          .string();
-  const std::string cmd =
-      std::string(AHCSIM_BINARY) + " " + args + " >" + stem + ".out 2>" + stem + ".err";
-  const int raw = std::system(cmd.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(stem + ".out"), Slurp(stem + ".err")};
-}
+using Json = nlohmann::json;
 
 const Json* Metric(const Json& converge, const std::string& name) {
   for (const Json& m : converge["metrics"])
@@ -66,7 +40,7 @@ const Json* Metric(const Json& converge, const std::string& name) {
 // the sigma efficiency converge at p = 1. Measured: 1.00 for both triples.
 TEST(ConvergeCli, RecoversFirstOrderOnTheLockedValveBenchmark) {
   const fs::path dir = FreshDir("order");
-  const Result r =
+  const CliResult r =
       Ahcsim("converge scenarios/bench_locked_valve.toml --factors 1,2,4,8 -o " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const Json j = Json::parse(Slurp(dir / "converge.json"));
@@ -118,7 +92,7 @@ TEST(ConvergeCli, RecoversFirstOrderOnTheLockedValveBenchmark) {
 // finer default cannot make the case pass.
 TEST(ConvergeCli, ExitsWith4WhenAMetricMovesBeyondItsTolerance) {
   const fs::path dir = FreshDir("exceeds");
-  const Result r = Ahcsim(
+  const CliResult r = Ahcsim(
       "converge scenarios/paper_sine_dob_ancc.toml --factors 1,4 --quiet --set "
       "run.timestep_s=0.001 --set run.duration_s=40 -o " +
       dir.string());
@@ -179,7 +153,7 @@ class ConvergeRefuses : public ::testing::TestWithParam<BadConverge> {};
 
 TEST_P(ConvergeRefuses, WithStatus2OneLineAndNoOutput) {
   const fs::path dir = FreshDir("bad");
-  const Result r = Ahcsim("converge " + GetParam().args + " -q -o " + dir.string());
+  const CliResult r = Ahcsim("converge " + GetParam().args + " -q -o " + dir.string());
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find(GetParam().expected), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;

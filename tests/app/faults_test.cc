@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/cli_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -31,34 +33,15 @@ struct RunOutput {
 
 RunOutput RunCli(const std::string& scenario, const std::string& sets) {
   static int counter = 0;
-  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const fs::path dir = fs::temp_directory_path() / ("ahcsim_faults_" + tag);
-  const fs::path err = fs::temp_directory_path() / ("ahcsim_faults_err_" + tag + ".txt");
-  fs::remove_all(dir);
-  const std::string cmd = std::string(AHCSIM_BINARY) + " run " + scenario +
-                          " -q --set output.plots=false " + sets + " -o " + dir.string() + " 2>" +
-                          err.string();
-  const int raw = std::system(cmd.c_str());
+  const fs::path dir = ahcsim::cli_test::FreshDir("faults", std::to_string(counter++));
+  const ahcsim::cli_test::CliResult cli = ahcsim::cli_test::Ahcsim(
+      "run " + scenario + " -q --set output.plots=false " + sets + " -o " + dir.string());
   RunOutput r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::stringstream es;
-  es << std::ifstream(err).rdbuf();
-  r.err = es.str();
+  r.status = cli.status;
+  r.err = cli.err;
   if (fs::exists(dir / "summary.json")) std::ifstream(dir / "summary.json") >> r.summary;
-  std::ifstream csv(dir / "timeseries.csv");
-  std::string line, cell;
-  std::getline(csv, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, cell, ',');) names.push_back(cell);
-  while (std::getline(csv, line)) {
-    std::stringstream ss(line);
-    for (const auto& n : names) {
-      std::getline(ss, cell, ',');
-      r.columns[n].push_back(std::stod(cell));
-    }
-  }
+  r.columns = ahcsim::cli_test::ReadCsvColumns(dir / "timeseries.csv");
   fs::remove_all(dir);
-  fs::remove(err);
   return r;
 }
 

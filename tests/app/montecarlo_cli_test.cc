@@ -15,51 +15,24 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/cli_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using ahcsim::cli_test::CsvRows;
+using ahcsim::cli_test::Slurp;
 
-const std::string kSweep = std::string(AHCSIM_TESTDATA_DIR) + "/sweep/montecarlo_small.toml";
-
+// The exit status only (stderr not shown).
 int Ahcsim(const std::string& args) {
-  const std::string cmd = std::string(AHCSIM_BINARY) + " " + args + " 2>/dev/null";
-  const int raw = std::system(cmd.c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return ahcsim::cli_test::Ahcsim(args).status;
 }
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("ahcsim_mc_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
+  return ahcsim::cli_test::FreshDir("mc", name);
 }
 
-// Cells split on commas, keeping quoted cells (the cell labels hold ", ") whole.
-std::vector<std::vector<std::string>> CsvRows(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(p);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells(1);
-    bool quoted = false;
-    for (const char c : line) {
-      if (c == '"')
-        quoted = !quoted;
-      else if (c == ',' && !quoted)
-        cells.emplace_back();
-      else
-        cells.back() += c;
-    }
-    rows.push_back(cells);
-  }
-  return rows;
-}
+const std::string kSweep = std::string(AHCSIM_TESTDATA_DIR) + "/sweep/montecarlo_small.toml";
 
 std::size_t Column(const std::vector<std::string>& header, const std::string& name) {
   const auto it = std::find(header.begin(), header.end(), name);

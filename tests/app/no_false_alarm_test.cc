@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/cli_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -119,19 +121,13 @@ int Column(const std::vector<std::string>& names, const std::string& name) {
 }
 
 RunOutput RunCase(const Case& c) {
-  const std::string tag = std::to_string(::getpid()) + "_" + c.name;
-  const fs::path dir = fs::temp_directory_path() / ("ahcsim_nofalse_" + tag);
-  const fs::path err = fs::temp_directory_path() / ("ahcsim_nofalse_err_" + tag + ".txt");
-  fs::remove_all(dir);
-  const std::string cmd = std::string(AHCSIM_BINARY) + " run " + c.scenario.string() +
-                          " -q --set output.plots=false " + c.sets + " -o " + dir.string() + " 2>" +
-                          err.string();
-  const int raw = std::system(cmd.c_str());
+  const fs::path dir = ahcsim::cli_test::FreshDir("nofalse", c.name);
+  const ahcsim::cli_test::CliResult cli =
+      ahcsim::cli_test::Ahcsim("run " + c.scenario.string() + " -q --set output.plots=false " +
+                               c.sets + " -o " + dir.string());
   RunOutput r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::stringstream es;
-  es << std::ifstream(err).rdbuf();
-  r.err = es.str();
+  r.status = cli.status;
+  r.err = cli.err;
   if (fs::exists(dir / "summary.json")) std::ifstream(dir / "summary.json") >> r.summary;
   std::ifstream csv(dir / "timeseries.csv");
   std::string line, cell;
@@ -151,7 +147,6 @@ RunOutput RunCase(const Case& c) {
     r.max_flow_ratio = std::max(r.max_flow_ratio, row[flow]);
   }
   fs::remove_all(dir);
-  fs::remove(err);
   return r;
 }
 

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/app/cli_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -22,26 +24,13 @@ struct ScenarioOutput {
 // Runs a scenario (with --set overrides) and loads summary.json and timeseries.csv.
 ScenarioOutput RunScenario(const std::string& scenario, const std::string& sets = "") {
   static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("ahcsim_paper_" + std::to_string(::getpid()) +
-                                                    "_" + std::to_string(counter++));
-  fs::remove_all(dir);
-  const std::string cmd = std::string(AHCSIM_BINARY) + " run scenarios/" + scenario + ".toml -q " +
-                          sets + " -o " + dir.string();
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const fs::path dir = ahcsim::cli_test::FreshDir("paper", std::to_string(counter++));
+  const std::string args = "run scenarios/" + scenario + ".toml -q " + sets + " -o " + dir.string();
+  const ahcsim::cli_test::CliResult cli = ahcsim::cli_test::Ahcsim(args);
+  EXPECT_EQ(cli.status, 0) << args << "\n" << cli.err;
   ScenarioOutput r;
   std::ifstream(dir / "summary.json") >> r.summary;
-  std::ifstream csv(dir / "timeseries.csv");
-  std::string line, cell;
-  std::getline(csv, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, cell, ',');) names.push_back(cell);
-  while (std::getline(csv, line)) {
-    std::stringstream ss(line);
-    for (const auto& n : names) {
-      std::getline(ss, cell, ',');
-      r.columns[n].push_back(std::stod(cell));
-    }
-  }
+  r.columns = ahcsim::cli_test::ReadCsvColumns(dir / "timeseries.csv");
   fs::remove_all(dir);
   return r;
 }

@@ -19,63 +19,20 @@
 #include <thread>
 #include <vector>
 
+#include "tests/app/cli_util.h"
+
 extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::string kData = std::string(AHCSIM_TESTDATA_DIR) + "/sweep/";
-
-struct Result {
-  int status;
-  std::string err;
-};
-
-Result Ahcsim(const std::string& args) {
-  static int calls = 0;
-  const fs::path err =
-      fs::temp_directory_path() / ("ahcsim_sweep_stderr_" + std::to_string(::getpid()) + "_" +
-                                   std::to_string(calls++) + ".txt");
-  const std::string cmd = std::string(AHCSIM_BINARY) + " " + args + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::remove(err);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using namespace ahcsim::cli_test;  // Ahcsim, CliResult, Slurp
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("ahcsim_sweep_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
+  return ahcsim::cli_test::FreshDir("sweep", name);
 }
 
-std::vector<std::vector<std::string>> CsvRows(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(p);
-  for (std::string line; std::getline(in, line);) {
-    // Unquoted cells only (the tests' values have no commas); a trailing comma is an empty cell.
-    std::vector<std::string> cells(1);
-    for (const char c : line) {
-      if (c == ',')
-        cells.emplace_back();
-      else
-        cells.back() += c;
-    }
-    rows.push_back(cells);
-  }
-  return rows;
-}
+const std::string kData = std::string(AHCSIM_TESTDATA_DIR) + "/sweep/";
 
 std::size_t Column(const std::vector<std::string>& header, const std::string& name) {
   for (std::size_t i = 0; i < header.size(); ++i)
@@ -94,7 +51,7 @@ std::map<std::string, std::string> CaseFiles(const fs::path& dir) {
 
 TEST(SweepCli, TwoByTwoGridGivesFourRowsWithTheirParameters) {
   const fs::path dir = FreshDir("2x2");
-  const Result r = Ahcsim("sweep " + kData + "grid_2x2.toml -j 2 -q -o " + dir.string());
+  const CliResult r = Ahcsim("sweep " + kData + "grid_2x2.toml -j 2 -q -o " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = CsvRows(dir / "results.csv");
   ASSERT_EQ(rows.size(), 5u);
@@ -145,10 +102,11 @@ TEST(SweepCli, ShardsMergedGiveTheUnshardedTable) {
   EXPECT_EQ(CsvRows(s2 / "results.csv").size(), 5u);
   EXPECT_FALSE(fs::exists(s1 / "operability.csv"));  // a shard alone is not the whole grid
   // A merge of one shard is refused: the other half has no results.
-  const Result partial = Ahcsim("merge " + s1.string() + " -q -o " + merged.string());
+  const CliResult partial = Ahcsim("merge " + s1.string() + " -q -o " + merged.string());
   EXPECT_EQ(partial.status, 2);
   EXPECT_NE(partial.err.find("4 of 8 cases have no result"), std::string::npos) << partial.err;
-  const Result r = Ahcsim("merge " + s2.string() + " " + s1.string() + " -q -o " + merged.string());
+  const CliResult r =
+      Ahcsim("merge " + s2.string() + " " + s1.string() + " -q -o " + merged.string());
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"results.csv", "operability.csv", "operability.json"})
     EXPECT_EQ(Slurp(merged / f), Slurp(whole / f)) << f;
@@ -200,7 +158,7 @@ TEST(SweepCli, KilledSweepRestartedFinishesWithTheSameTable) {
   ASSERT_LT(before.size(), 8u);
   EXPECT_FALSE(fs::exists(dir / "results.csv"));
 
-  const Result r = Ahcsim("sweep " + sweep + " -j 2 -o " + out);
+  const CliResult r = Ahcsim("sweep " + sweep + " -j 2 -o " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find(std::to_string(before.size()) + " done before"), std::string::npos) << r.err;
   EXPECT_EQ(Slurp(dir / "results.csv"), Slurp(reference / "results.csv"));
@@ -209,7 +167,7 @@ TEST(SweepCli, KilledSweepRestartedFinishesWithTheSameTable) {
   const auto after = CaseFiles(dir);
   for (const auto& [name, text] : before) EXPECT_EQ(after.at(name), text) << name;
   // A third run has nothing left to do.
-  const Result again = Ahcsim("sweep " + sweep + " -o " + out);
+  const CliResult again = Ahcsim("sweep " + sweep + " -o " + out);
   EXPECT_NE(again.err.find("0 run now, 8 done before"), std::string::npos) << again.err;
 }
 
@@ -230,7 +188,7 @@ TEST(SweepCli, TerminatedSweepExitsWithTheSignalStatusAndResumes) {
   ASSERT_GE(before.size(), 1u);
   ASSERT_LT(before.size(), 8u) << "the sweep finished before the signal";
 
-  const Result r = Ahcsim("sweep " + sweep + " -j 2 -o " + out);
+  const CliResult r = Ahcsim("sweep " + sweep + " -j 2 -o " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find(std::to_string(before.size()) + " done before"), std::string::npos) << r.err;
   EXPECT_EQ(Slurp(dir / "results.csv"), Slurp(reference / "results.csv"));
@@ -238,7 +196,7 @@ TEST(SweepCli, TerminatedSweepExitsWithTheSignalStatusAndResumes) {
 
 TEST(SweepCli, FailingCaseIsRecordedAndTheOthersFinish) {
   const fs::path dir = FreshDir("failing");
-  const Result r = Ahcsim("sweep " + kData + "with_failing_case.toml -j 2 -o " + dir.string());
+  const CliResult r = Ahcsim("sweep " + kData + "with_failing_case.toml -j 2 -o " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("1 failed"), std::string::npos) << r.err;
   const auto rows = CsvRows(dir / "results.csv");
@@ -250,7 +208,7 @@ TEST(SweepCli, FailingCaseIsRecordedAndTheOthersFinish) {
   EXPECT_EQ(rows[3][status], "ok");
   EXPECT_EQ(rows[2][eff], "");
   EXPECT_GT(std::stod(rows[3][eff]), 0.0);
-  // The error is the last column (it has no comma here, so the naive split holds).
+  // The error is the last column.
   EXPECT_NE(rows[2].back().find("sea.omega_max_rad_per_s: must exceed sea.omega_min_rad_per_s"),
             std::string::npos)
       << rows[2].back();
@@ -318,12 +276,12 @@ TEST(SweepCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
       {"merge " + kData + " -o " + dir.string(), "sweep.json: cannot read"},
   };
   for (const auto& c : cases) {
-    const Result r = Ahcsim(c.args);
+    const CliResult r = Ahcsim(c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir)) << c.args;
   }
-  const Result one_line = Ahcsim(cases[0].args);
+  const CliResult one_line = Ahcsim(cases[0].args);
   EXPECT_EQ(std::count(one_line.err.begin(), one_line.err.end(), '\n'), 1) << one_line.err;
 }
 

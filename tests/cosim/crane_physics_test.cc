@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/build.h"
+#include "tests/cosim/zero_crossings.h"
 
 namespace {
 
@@ -44,15 +45,10 @@ std::unique_ptr<CraneRun> InAir(const ahcsim::PluginRegistry& registry, double l
 
 // Mean period from the upward zero crossings of a signal sampled every dt (linear interpolation).
 double MeanPeriod(const std::vector<double>& x, double dt) {
-  double mean = 0;
-  for (double v : x) mean += v;
-  mean /= static_cast<double>(x.size());
-  std::vector<double> crossings;
-  for (std::size_t k = 1; k < x.size(); ++k)
-    if (x[k - 1] - mean < 0 && x[k] - mean >= 0)
-      crossings.push_back((static_cast<double>(k) - (x[k] - mean) / (x[k] - x[k - 1])) * dt);
+  const std::vector<double> crossings =
+      ahcsim::oscillation::UpwardCrossings_s(x, dt, ahcsim::oscillation::Mean(x));
   EXPECT_GE(crossings.size(), 3u);
-  return (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  return ahcsim::oscillation::MeanPeriod_s(crossings);
 }
 
 TEST(CranePhysics, SmallAnglePendulumPeriodWithin1Percent) {

@@ -15,6 +15,7 @@
 #include "app/build.h"
 #include "io/errors.h"
 #include "plugins/hydraulic/cylinder_plugin.h"
+#include "tests/cosim/zero_crossings.h"
 
 namespace {
 
@@ -227,16 +228,10 @@ LumpedCrane BuildLumped(const BoomBasis& basis, double oil_K_N_per_m, double lin
 
 // Mean period from the upward zero crossings of x (sampled every dt) about its mean.
 double MeanPeriod(const std::vector<double>& x, double dt) {
-  double mean = 0;
-  for (double v : x) mean += v;
-  mean /= static_cast<double>(x.size());
-  std::vector<double> crossings;
-  for (std::size_t k = 1; k < x.size(); ++k)
-    if (x[k - 1] - mean < 0 && x[k] - mean >= 0)
-      crossings.push_back((static_cast<double>(k) - (x[k] - mean) / (x[k] - x[k - 1])) * dt);
+  const std::vector<double> crossings =
+      ahcsim::oscillation::UpwardCrossings_s(x, dt, ahcsim::oscillation::Mean(x));
   EXPECT_GE(crossings.size(), 4u);
-  if (crossings.size() < 2) return 0;
-  return (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  return ahcsim::oscillation::MeanPeriod_s(crossings);
 }
 
 TEST(FlexibleCrane, FirstAxialAndBendingFrequenciesMatchALumpedEigenAnalysisWithin2Percent) {

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/cosim/zero_crossings.h"
+
 namespace ahcsim {
 namespace {
 
@@ -26,19 +28,9 @@ std::vector<double> MakeState(const HoistLine& line) {
 }
 
 // (samples, dt) => mean period between upward zero crossings of the mean-removed signal.
-double MeanPeriod(std::vector<double> x, double dt_s) {
-  double mean = 0.0;
-  for (double v : x) mean += v;
-  mean /= static_cast<double>(x.size());
-  for (double& v : x) v -= mean;
-  std::vector<double> crossings;
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    if (x[i - 1] < 0.0 && x[i] >= 0.0) {
-      crossings.push_back((static_cast<double>(i - 1) + x[i - 1] / (x[i - 1] - x[i])) * dt_s);
-    }
-  }
-  if (crossings.size() < 2) return 0.0;
-  return (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+double MeanPeriod(const std::vector<double>& x, double dt_s) {
+  return ahcsim::oscillation::MeanPeriod_s(
+      ahcsim::oscillation::UpwardCrossings_s(x, dt_s, ahcsim::oscillation::Mean(x)));
 }
 
 // A point-mass payload integrated by the test as MuJoCo would (semi-implicit Euler), coupled to

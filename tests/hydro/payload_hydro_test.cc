@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/cosim/zero_crossings.h"
+
 namespace ahcsim::hydro {
 namespace {
 
@@ -56,14 +58,7 @@ double Bisect(const std::function<double(double)>& f, double a, double b, double
 
 // (samples, dt) => mean period between upward zero crossings (linear interpolation).
 double MeanPeriod(const std::vector<double>& x, double dt_s) {
-  std::vector<double> crossings;
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    if (x[i - 1] < 0.0 && x[i] >= 0.0) {
-      crossings.push_back((static_cast<double>(i - 1) + x[i - 1] / (x[i - 1] - x[i])) * dt_s);
-    }
-  }
-  if (crossings.size() < 2) return 0.0;
-  return (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  return ahcsim::oscillation::MeanPeriod_s(ahcsim::oscillation::UpwardCrossings_s(x, dt_s));
 }
 
 TEST(PayloadHydroTest, DefaultsAreTheStudyModule) {

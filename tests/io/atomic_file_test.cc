@@ -10,26 +10,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/io/scratch_dir_test.h"
+
 namespace ahcsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-class AtomicFileTest : public ::testing::Test {
+class AtomicFileTest : public ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("ahcsim_atomic_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  static std::string Read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
-  fs::path dir_;
+  AtomicFileTest() : ScratchDirTest("atomic") {}
 };
 
 TEST_F(AtomicFileTest, CommitRenamesIntoPlace) {

@@ -16,26 +16,16 @@
 #include <string>
 #include <vector>
 
+#include "tests/io/scratch_dir_test.h"
+
 namespace ahcsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-class CsvWriterTest : public ::testing::Test {
+class CsvWriterTest : public ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("ahcsim_csv_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  static std::string Read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
-  fs::path dir_;
+  CsvWriterTest() : ScratchDirTest("csv") {}
 };
 
 // Rows that exercise the formatter: awkward decimals, extremes, signed zero, subnormals.

@@ -10,25 +10,16 @@
 #include <sstream>
 #include <string>
 
+#include "tests/app/cli_util.h"
 #include "tests/regress/xml_checker.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using Result = ahcsim::cli_test::CliResult;
+using ahcsim::cli_test::Slurp;
 using ahcsim::testing::XmlChecker;
 using ahcsim::testing::XmlElement;
-
-struct Result {
-  int status;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Runs `<env> ahcsim regress <args>` in `dir`; stdout and stderr captured.
 Result Regress(const fs::path& dir, const std::string& args, const std::string& env = "env -u CI") {

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/cli_util.h"
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -22,36 +24,12 @@ extern "C" {
 namespace ahcsim::render_test {
 
 namespace fs = std::filesystem;
-
-struct CliResult {
-  int status;
-  std::string err;
-};
-
-// Runs `ahcsim <args>` with stderr captured.
-inline CliResult Ahcsim(const std::string& args) {
-  const fs::path err =
-      fs::temp_directory_path() / ("ahcsim_render_stderr_" + std::to_string(::getpid()) + ".txt");
-  const std::string cmd = std::string(AHCSIM_BINARY) + " " + args + " 2>" + err.string();
-  const int raw = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
-}
-
-inline std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using cli_test::Ahcsim;
+using cli_test::CliResult;
+using cli_test::Slurp;
 
 inline fs::path FreshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("ahcsim_render_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  return dir;
+  return cli_test::FreshDir("render", name);
 }
 
 // Variance of the 8-bit samples (a blank image has 0).

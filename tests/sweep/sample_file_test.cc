@@ -6,37 +6,23 @@
 #include <set>
 #include <string>
 
-#include "app/scenario_schema.h"
-#include "plugins/hydraulic/cylinder_plugin.h"
 #include "sweep/sweep_file.h"
+#include "tests/sweep/sweep_parse_util.h"
 
 namespace ahcsim {
 namespace {
 
-const std::string kData = std::string(AHCSIM_TESTDATA_DIR) + "/sweep/";
+using sweep_test::Param;
+using sweep_test::Schema;
 
-const ScenarioSchema& Schema() {
-  static const ScenarioSchema schema = BuildScenarioSchema(hydraulic::HydraulicCylinderSpec());
-  return schema;
-}
+const std::string kData = std::string(AHCSIM_TESTDATA_DIR) + "/sweep/";
 
 SweepDefinition Parse(const std::string& text) {
   return ParseSweep(text, kData + "mc.toml", Schema());
 }
 
 std::string Refusal(const std::string& text) {
-  try {
-    Parse(text);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string Param(const SweepCase& c, const std::string& key) {
-  for (const auto& p : c.params)
-    if (p.key == key) return p.text;
-  return "<absent>";
+  return sweep_test::Refusal(text, kData + "mc.toml");
 }
 
 const std::string kHead = "base = \"base_1dof.toml\"\n";

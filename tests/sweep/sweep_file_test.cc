@@ -6,36 +6,21 @@
 #include <set>
 #include <string>
 
-#include "app/scenario_schema.h"
-#include "plugins/hydraulic/cylinder_plugin.h"
 #include "sweep/case_id.h"
+#include "tests/sweep/sweep_parse_util.h"
 
 namespace ahcsim {
 namespace {
 
-const ScenarioSchema& Schema() {
-  static const ScenarioSchema schema = BuildScenarioSchema(hydraulic::HydraulicCylinderSpec());
-  return schema;
-}
+using sweep_test::Param;
+using sweep_test::Schema;
 
 SweepDefinition Parse(const std::string& text) {
   return ParseSweep(text, "sweeps/s.toml", Schema());
 }
 
-// The ScenarioError message of parsing `text`, or "" when it parses.
 std::string Refusal(const std::string& text) {
-  try {
-    Parse(text);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string Param(const SweepCase& c, const std::string& key) {
-  for (const auto& p : c.params)
-    if (p.key == key) return p.text;
-  return "<absent>";
+  return sweep_test::Refusal(text, "sweeps/s.toml");
 }
 
 TEST(SweepFile, TwoByTwoGridGivesFourCasesFirstKeySlowest) {

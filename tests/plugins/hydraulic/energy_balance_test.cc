@@ -13,18 +13,13 @@
 #include "cosim/simulation.h"
 #include "plugins/hydraulic/cylinder_model.h"
 #include "plugins/hydraulic/gas_spring.h"
+#include "tests/plugins/hydraulic/benchmark_params.h"
 
 namespace ahcsim::hydraulic {
 namespace {
 
 CylinderParams Params() {
-  CylinderParams p{};
-  p.A_i_m2 = 1.113e-2;
-  p.A_o_m2 = 5.6e-3;
-  p.stroke_m = 7.0;
-  p.V_i_dead_m3 = 1.15e-2;
-  p.V_o_dead_m3 = 0.57e-3;
-  p.beta_Pa = 1.4e9;
+  CylinderParams p = BenchmarkGeometry();
   p.air_fraction = 0.005;  // pressure-dependent β: the compression term must still close
   p.C_ip_m3_per_s_Pa = 2.5e-12;
   p.valve = {21e6, 0.0, 7.3e-6, 1e4};
@@ -38,8 +33,6 @@ CylinderParams Params() {
   p.anticav_enabled = true;
   p.anticav_pressure_Pa = 3e5;
   p.anticav_gain_m3_per_s_Pa = 1e-7;
-  p.max_substeps = 200;
-  p.substep_stiffness_target = 0.5;
   return p;
 }
 

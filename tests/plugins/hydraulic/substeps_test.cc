@@ -6,24 +6,17 @@
 #include <limits>
 
 #include "plugins/hydraulic/cylinder_model.h"
+#include "tests/plugins/hydraulic/benchmark_params.h"
 
 namespace ahcsim::hydraulic {
 namespace {
 
 CylinderParams Params() {
-  CylinderParams p{};
-  p.A_i_m2 = 1.113e-2;
-  p.A_o_m2 = 5.6e-3;
-  p.stroke_m = 7.0;
-  p.V_i_dead_m3 = 1.15e-2;
-  p.V_o_dead_m3 = 0.57e-3;
-  p.beta_Pa = 1.4e9;
+  CylinderParams p = BenchmarkGeometry();
   p.valve = {21e6, 0.0, 7.3e-6, 1e4};
   p.valve_enabled = true;
   p.spool = SpoolDynamics::kNone;
   p.spool_limit = 1.0;
-  p.max_substeps = 200;
-  p.substep_stiffness_target = 0.5;
   return p;
 }
 

@@ -6,25 +6,19 @@
 
 #include <cmath>
 
+#include "tests/plugins/hydraulic/benchmark_params.h"
+
 namespace ahcsim::hydraulic {
 namespace {
 
 // Benchmark parameters (docs/benchmark.md §3), second-order spool at 15 Hz / ζ = 0.7.
 CylinderParams Benchmark() {
-  CylinderParams p{};
-  p.A_i_m2 = 1.113e-2;
-  p.A_o_m2 = 5.6e-3;
-  p.stroke_m = 7.0;
-  p.V_i_dead_m3 = 1.15e-2;
-  p.V_o_dead_m3 = 0.57e-3;
-  p.beta_Pa = 1.4e9;
+  CylinderParams p = BenchmarkGeometry();
   p.C_ip_m3_per_s_Pa = 2.5e-12;
   p.spool = SpoolDynamics::kSecondOrder;
   p.spool_natural_frequency_rad_per_s = 2 * M_PI * 15;
   p.spool_damping_ratio = 0.7;
   p.spool_time_constant_s = 0.01;
-  p.max_substeps = 200;
-  p.substep_stiffness_target = 0.5;
   return p;
 }
 

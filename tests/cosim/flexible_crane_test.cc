@@ -88,7 +88,7 @@ std::unique_ptr<Run> Flexible(const ahcsim::PluginRegistry& registry,
 }
 
 struct Static {
-  double deflection_m, tension_N;
+  double deflection_m, tension_N, rod_extension_m;
 };
 
 // Mean tip deflection and line tension over the last second of 3 s at rest (what the start
@@ -105,17 +105,125 @@ Static SettledAtRest(Run& run) {
       ++n;
     }
   }
-  return {sum_def / n, sum_T / n};
+  const mjModel* m = run.sim->model();
+  const int comp = mj_name2id(m, mjOBJ_JOINT, "compensator");
+  return {sum_def / n, sum_T / n, run.d->qpos[m->jnt_qposadr[comp]]};
 }
 
-TEST(FlexibleCrane, StaticTipDeflectionUnderThePayloadMatchesTheClosedFormWithin3Percent) {
+// The hinge positions along the boom: the heel pin, then the three points of the overhang where
+// a tip load's deflection is exact per 8 m element (docs/crane.md eq. FB2).
+std::vector<double> HingeStations_m(const BoomBasis& basis) {
+  const double L = basis.L_m();
+  std::vector<double> s = {0.0};
+  for (double x0 : {12.0, 20.0, 28.0}) {
+    const double x1 = x0 + 8.0;
+    s.push_back(L - std::sqrt((std::pow(L - x0, 3) - std::pow(L - x1, 3)) / 24.0));
+  }
+  return s;
+}
+
+// Heel (support plus span) and overhang hinge stiffnesses of the chain (docs/crane.md).
+std::vector<double> HingeStiffness_N_m_per_rad(const BoomBasis& basis) {
+  const double L = basis.L_m(), b = L - basis.support_at_m, kj = basis.EI() / 8.0;
+  const double k0 =
+      1.0 / (1.0 / basis.k_theta() + b * b * basis.support_at_m / (3.0 * basis.EI() * L * L));
+  return {k0, kj, kj, kj};
+}
+
+// The static tip sag of the four-hinge chain with its exact (large-rotation) planar geometry,
+// solved by Newton's method on the potential V(θ) = Σ ½ k_j θ_j² + Σ W_i z_i(θ): each box length
+// weighs at its centre, the head at the tip, the 2 t rod at its centre (3.5 m + x_p under the
+// tip along the tilted slide) and the line's tension at the rod end (5 m + x_p under the tip).
+// This is FB1 plus what the linear closed form leaves out and the chain carries: the P-Δ
+// softening (the boom inclined 40° carries its loads above the hinges: geometric stiffness
+// −W (P − H_k)_z) and the longer levers of the sagged pose (the boom rotated down ~0.014 rad
+// reaches further out: ∂z/∂θ_j = −(P − H_j)_x grows by rise·θ). θ > 0 lowers the boom.
+double NonlinearTipSag_m(const BoomBasis& basis, double tension_N, double rod_kg,
+                         double rod_extension_m) {
+  const std::vector<double> s = HingeStations_m(basis), k = HingeStiffness_N_m_per_rad(basis);
+  const double L = basis.L_m(), alpha = std::atan2(basis.rise_m, basis.reach_m);
+  const double per_m = basis.steel_kg_per_m3 * basis.A_m2();
+  const std::vector<double> edges = {s[0], s[1], s[2], s[3], L};
+  struct Pose {
+    Eigen::Vector2d hinge[4], tip;
+    double angle[4];  // each link's inclination
+  };
+  auto pose = [&](const Eigen::Vector4d& q) {
+    Pose p;
+    Eigen::Vector2d at(0, 0);
+    double a = alpha;
+    for (int j = 0; j < 4; ++j) {
+      a -= q(j);
+      p.hinge[j] = at;
+      p.angle[j] = a;
+      at += (edges[j + 1] - edges[j]) * Eigen::Vector2d(std::cos(a), std::sin(a));
+    }
+    p.tip = at;
+    return p;
+  };
+  // The loads (weight W, point P, outermost link carrying it) in a pose.
+  struct Load {
+    double W;
+    Eigen::Vector2d P;
+    int link;
+  };
+  auto loads = [&](const Eigen::Vector4d& q) {
+    const Pose p = pose(q);
+    std::vector<Load> out;
+    for (int i = 0; i < 4; ++i) {
+      const double l = edges[i + 1] - edges[i];
+      const Eigen::Vector2d c =
+          p.hinge[i] + 0.5 * l * Eigen::Vector2d(std::cos(p.angle[i]), std::sin(p.angle[i]));
+      out.push_back({per_m * l * kG, c, i});
+    }
+    out.push_back({basis.head_kg * kG, p.tip, 3});
+    // The slide hangs from the head, tilted with it by Σθ: "down" in the head frame is
+    // (−sin Σθ, −cos Σθ) in the boom plane.
+    const double tilt = q.sum();
+    const Eigen::Vector2d down(-std::sin(tilt), -std::cos(tilt));
+    out.push_back({rod_kg * kG, p.tip + (3.5 + rod_extension_m) * down, 3});
+    out.push_back({tension_N, p.tip + (5.0 + rod_extension_m) * down, 3});
+    return out;
+  };
+  Eigen::Vector4d q = Eigen::Vector4d::Zero();
+  for (int it = 0; it < 30; ++it) {
+    const Pose p = pose(q);
+    Eigen::Vector4d grad = Eigen::Vector4d::Zero();
+    Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+    for (int j = 0; j < 4; ++j) {
+      grad(j) += k[j] * q(j);
+      H(j, j) += k[j];
+    }
+    // A rotation θ_j (lowering) moves P by (P − H_j) rotated: dz/dθ_j = −(P − H_j)_x, and
+    // ∂²z/∂θ_j∂θ_k = −(P − H_max(j,k))_z (parallel hinge axes).
+    for (const Load& w : loads(q))
+      for (int j = 0; j <= w.link; ++j) {
+        grad(j) -= w.W * (w.P - p.hinge[j]).x();
+        for (int i = 0; i <= w.link; ++i) H(j, i) -= w.W * (w.P - p.hinge[std::max(i, j)]).y();
+      }
+    const Eigen::Vector4d step = H.ldlt().solve(grad);
+    q -= step;
+    if (step.cwiseAbs().maxCoeff() < 1e-14) break;
+  }
+  return pose(Eigen::Vector4d::Zero()).tip.y() - pose(q).tip.y();
+}
+
+TEST(FlexibleCrane, StaticTipDeflectionUnderThePayloadMatchesTheClosedFormWithin2Percent) {
   // The payload's share of the deflection: 50 t against 40 t on the line, both settled at rest
-  // (the boom's own weight cancels in the difference, to first order). FB1 is linear; the chain
-  // also carries the second-order (P-Δ) softening of the inclined boom under its weight and the
-  // payload: the tip moves out as the boom rotates down, lengthening every lever. Its share is
-  // +1.44 % (the lumped model of the next test with its geometric stiffness, solved statically
-  // for both loads: 5.254e-7 against FB1's 5.179e-7 m/N); measured +2.55 %. Neglected by FB1
-  // besides: axial (0.1 %) and shear (0.4 %) compliance. Tolerance 3 %.
+  // (the boom's own weight cancels in the difference, to first order). Two references:
+  // - FB1, the linear closed form of the idealisation (pinned heel, elastic luffing support,
+  //   the overhang as a beam): measured +2.55 %, within 3 %. FB1 leaves out, by construction,
+  //   the chain's geometric nonlinearity: the P-Δ softening of the boom inclined 40° with its
+  //   loads above the hinges (+1.44 % linearised at the drawn pose: the lumped model below with
+  //   its geometric stiffness) and the longer levers of the sagged pose (the boom hangs
+  //   ~0.014 rad below its drawn angle under its weight and the payload, 0.37 m at the tip, so
+  //   every lever (P − H_j)_x grows by its rise × θ: the remaining +1.1 %);
+  // - the same idealisation's exact planar statics (NonlinearTipSag_m: the hinges of FB2 with
+  //   the model's lumped weights, large rotations), which carries both: measured +0.003 %.
+  //   Tolerance 0.5 % (the issue asks 2 %): both sides are the same idealisation, so what is
+  //   left is the 1 s settling mean of the ringing axial mode and the tension's dynamic part,
+  //   and 0.5 % (0.26 mm) still fails a model that lost the pose change (1.1 %). Neither side
+  //   carries axial (0.1 %) or shear (0.4 %) compliance: docs/crane.md lists them as neglected.
   const auto registry = ahcsim::MakeDefaultRegistry();
   auto heavy = Flexible(registry);
   // 40 t: the lagged added-mass coupling refuses a payload lighter than its 36.5 t added mass.
@@ -123,10 +231,24 @@ TEST(FlexibleCrane, StaticTipDeflectionUnderThePayloadMatchesTheClosedFormWithin
   const Static a = SettledAtRest(*heavy), b = SettledAtRest(*light);
   const double dT = a.tension_N - b.tension_N;
   const double measured = a.deflection_m - b.deflection_m;
-  const double expected = dT * BoomBasis().vertical_compliance_m_per_N();
-  std::printf("payload deflection: %.5f m for %.0f N, closed form %.5f m (%.3f%%); total %.4f m\n",
-              measured, dT, expected, 100 * (measured / expected - 1), a.deflection_m);
-  EXPECT_NEAR(measured / expected, 1.0, 0.03);
+  const BoomBasis basis;
+  const double linear = dT * basis.vertical_compliance_m_per_N();
+  const mjModel* m = heavy->sim->model();
+  const double rod_kg = m->body_mass[mj_name2id(m, mjOBJ_BODY, "compensator_rod")];
+  const double sag_a = NonlinearTipSag_m(basis, a.tension_N, rod_kg, a.rod_extension_m);
+  const double sag_b = NonlinearTipSag_m(basis, b.tension_N, rod_kg, b.rod_extension_m);
+  const double nonlinear = sag_a - sag_b;
+  std::printf(
+      "payload deflection: %.5f m for %.0f N; FB1 %.5f m (%+.3f%%), exact statics %.5f m "
+      "(%+.3f%%)\ntotal %.5f m, exact statics %.5f m (%+.3f%%); rod x_p %.4f / %.4f m\n",
+      measured, dT, linear, 100 * (measured / linear - 1), nonlinear,
+      100 * (measured / nonlinear - 1), a.deflection_m, sag_a, 100 * (a.deflection_m / sag_a - 1),
+      a.rod_extension_m, b.rod_extension_m);
+  EXPECT_NEAR(measured / linear, 1.0, 0.03);
+  EXPECT_NEAR(measured / nonlinear, 1.0, 0.005);
+  // The whole sag (the boom's weight lumped at the bodies' centres, as modelled), 0.37 m: the
+  // same idealisation, the same band.
+  EXPECT_NEAR(a.deflection_m / sag_a, 1.0, 0.005);
   // The vertical tip stiffness at the working radius, within the issue's 1–5 MN/m.
   const double k_tip = dT / measured;
   EXPECT_GT(k_tip, 1e6);

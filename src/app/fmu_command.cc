@@ -96,19 +96,26 @@ std::string ReadFile(const fs::path& p) {
   return s.str();
 }
 
-// The scenario's input files (absolute): the scenario, its MJCF model and what the model names
-// by file="...", the RAO table and the mass matrix.
-std::vector<fs::path> InputFiles(const Scenario& s) {
-  const fs::path scenario = fs::absolute(s.source_file()).lexically_normal();
-  const fs::path dir = scenario.parent_path();
-  std::vector<fs::path> files{scenario};
-  const fs::path model = (dir / s.Text("run.model")).lexically_normal();
-  files.push_back(model);
+// An MJCF model and what it names by file="...".
+void AddModelFiles(const fs::path& model, std::vector<fs::path>* files) {
+  files->push_back(model);
   const std::string mjcf = ReadFile(model);
   const std::regex file_attr("\\bfile\\s*=\\s*\"([^\"]+)\"");
   for (auto it = std::sregex_iterator(mjcf.begin(), mjcf.end(), file_attr);
        it != std::sregex_iterator(); ++it)
-    files.push_back((model.parent_path() / (*it)[1].str()).lexically_normal());
+    files->push_back((model.parent_path() / (*it)[1].str()).lexically_normal());
+}
+
+// The scenario's input files (absolute): the scenario, its MJCF model (and the flexible crane's,
+// which replaces it under crane.structure = "flexible") with what they name by file="...", the
+// RAO table and the mass matrix.
+std::vector<fs::path> InputFiles(const Scenario& s) {
+  const fs::path scenario = fs::absolute(s.source_file()).lexically_normal();
+  const fs::path dir = scenario.parent_path();
+  std::vector<fs::path> files{scenario};
+  AddModelFiles((dir / s.Text("run.model")).lexically_normal(), &files);
+  if (s.Text("vessel.motion") == "rao" && s.Text("crane.structure") == "flexible")
+    AddModelFiles((dir / s.Text("crane.flexible_model")).lexically_normal(), &files);
   if (s.Text("vessel.motion") == "rao")
     files.push_back((dir / s.Text("vessel.rao_file")).lexically_normal());
   if (!s.Text("vessel.mass_matrix_file").empty())

@@ -177,21 +177,24 @@ TEST(DobAnccPlusTargets, FullCraneVariantsAsMeasuredAndBeatPredictionOffAndDobAn
     EXPECT_GE(Get(*s, "compensation_efficiency"), 0.95);
     EXPECT_GE(Get(*s, "compensation_efficiency_rms"), 0.95);
   }
-  // As measured (README's crane table).
-  ExpectMeasured(sine, "max_tracking_error_m", 10.76e-3);
-  ExpectMeasured(sine, "rms_tracking_error_m", 5.898e-3);
-  ExpectMeasured(sine, "compensation_efficiency", 0.997825);
-  ExpectMeasured(sine, "compensation_efficiency_rms", 0.998469);
-  ExpectMeasured(sea, "max_tracking_error_m", 9.992e-3);
-  ExpectMeasured(sea, "rms_tracking_error_m", 6.207e-3);
-  ExpectMeasured(sea, "compensation_efficiency", 0.983572);
-  ExpectMeasured(sea, "compensation_efficiency_rms", 0.986087);
-  ExpectMeasured(off, "max_tracking_error_m", 51.77e-3);
-  ExpectMeasured(dob, "max_tracking_error_m", 1.1960);
+  // As measured on the flexible crane, the scenarios' default (README, "The full crane": rigid
+  // against flexible per controller; rigid: 10.76 / 5.898 mm, 0.997825 / 0.998469 on the sine,
+  // 9.992 / 6.207 mm, 0.983572 / 0.986087 in the sea, 51.77 mm prediction off, 1.1960 m dob_ancc).
+  ExpectMeasured(sine, "max_tracking_error_m", 18.759e-3);
+  ExpectMeasured(sine, "rms_tracking_error_m", 11.922e-3);
+  ExpectMeasured(sine, "compensation_efficiency", 0.993766);
+  ExpectMeasured(sine, "compensation_efficiency_rms", 0.994113);
+  ExpectMeasured(sea, "max_tracking_error_m", 14.213e-3);
+  ExpectMeasured(sea, "rms_tracking_error_m", 6.383e-3);
+  ExpectMeasured(sea, "compensation_efficiency", 0.975960);
+  ExpectMeasured(sea, "compensation_efficiency_rms", 0.982225);
+  ExpectMeasured(off, "max_tracking_error_m", 46.41e-3);
+  ExpectMeasured(dob, "max_tracking_error_m", 0.8351);
   // The prediction and dob_ancc_plus's other parts are what the efficiency gate cannot see:
-  // without them the error is 4.8x (prediction off) and 110x (dob_ancc) larger.
-  EXPECT_GT(Get(off, "max_tracking_error_m"), 3.0 * Get(sine, "max_tracking_error_m"));
-  EXPECT_GT(Get(off, "rms_tracking_error_m"), 3.0 * Get(sine, "rms_tracking_error_m"));
+  // without them the error is 2.5x (prediction off; 4.8x on the rigid crane, where the boom's
+  // own deflection does not add to the error either way) and 45x (dob_ancc) larger.
+  EXPECT_GT(Get(off, "max_tracking_error_m"), 2.0 * Get(sine, "max_tracking_error_m"));
+  EXPECT_GT(Get(off, "rms_tracking_error_m"), 2.0 * Get(sine, "rms_tracking_error_m"));
   EXPECT_GT(Get(dob, "max_tracking_error_m"), 10.0 * Get(sine, "max_tracking_error_m"));
   EXPECT_LT(Get(dob, "compensation_efficiency"), Get(sine, "compensation_efficiency"));
   // The hoist line's tension peaks are in the extremes (docs/extremes.md): 120 s is too short for

@@ -26,9 +26,13 @@ struct CraneRun {
 // A calm sea, valve closed, payload in air on a massless line of the given length.
 std::unique_ptr<CraneRun> InAir(const ahcsim::PluginRegistry& registry, double line_m,
                                 std::vector<std::string> extra = {}) {
-  // The crane is locked so its servo-held boom does not add a series spring.
-  std::vector<std::string> sets = {"sea.type=calm", "controller.type=passive",
-                                   "crane.joints=locked", "payload.hydrodynamics=false",
+  // The rigid crane, locked, so its boom does not add a series spring (the flexible boom's
+  // 1.9 MN/m would: tests/cosim/flexible_crane_test.cc has that chain's closed forms).
+  std::vector<std::string> sets = {"sea.type=calm",
+                                   "controller.type=passive",
+                                   "crane.structure=rigid",
+                                   "crane.joints=locked",
+                                   "payload.hydrodynamics=false",
                                    "line.length_m=" + std::to_string(line_m)};
   sets.insert(sets.end(), extra.begin(), extra.end());
   const auto sc = ahcsim::LoadScenarioFile("scenarios/crane_sine.toml", sets);

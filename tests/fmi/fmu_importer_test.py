@@ -354,8 +354,11 @@ def main():
     # its velocity by jerk·h²/2 (jerk = A·ω³ = 0.74 m/s³ here: 1.2e-7 m, 3.7e-5 m/s at 10 ms);
     # at h = dt the step's velocity change uses a(t) instead of the mean over the step. The
     # controller integrates the MRU rate error (signed for half a wave period), which makes the
-    # payload error grow with h²: measured 1.1e-6 m (dt) and 6.0e-4 m (10 ms) on 2026-12-21, so
-    # the bands are five times those.
+    # payload error grow with h²: measured 1.1e-6 m (dt) and 6.0e-4 m (10 ms) on 2026-12-21 on the
+    # rigid crane; on the flexible crane (crane_sine's default since issue 16) 6.0e-6 m (dt) and
+    # 5.9e-4 m (10 ms): the boom's lightly damped bending mode (2.3 Hz, 1 % damping) rings on
+    # the per-step acceleration error that the rigid crane's servo-held boom did not feel. The
+    # bands are five times the flexible values.
     check(worst["dt"] < EXT_TOL_DT_M, f"external, h = dt: {worst['dt']} m < {EXT_TOL_DT_M} m")
     check(worst["10ms"] < EXT_TOL_10MS_M,
           f"external, h = 10 ms: {worst['10ms']} m < {EXT_TOL_10MS_M} m")
@@ -482,7 +485,7 @@ def main():
     return 1 if failures else 0
 
 
-EXT_TOL_DT_M = 5e-6
+EXT_TOL_DT_M = 3e-5
 EXT_TOL_10MS_M = 3e-3
 
 if __name__ == "__main__":

@@ -26,7 +26,8 @@ std::string UnderScenarioKey(const std::string& prefix, std::string what) {
   const std::string section = prefix.substr(0, prefix.size() - 1);  // without the final '.'
   const std::string owner = section.substr(section.rfind('.') + 1) + ": ";
   if (what.rfind(owner, 0) == 0) what.erase(0, owner.size());
-  if (what.rfind("nominal.", 0) == 0) return "controller." + what;
+  if (what.rfind("nominal.", 0) == 0 || what.rfind("stroke_limit.", 0) == 0)
+    return "controller." + what;
   return prefix + what;
 }
 

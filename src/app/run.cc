@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -267,14 +268,30 @@ nlohmann::ordered_json RunSummaryJson(const Scenario& scenario, const MetricsAcc
   j["realtime_factor"] = wall_s > 0 ? sim_time / wall_s : 0.0;
   j["steps"] = steps;
   Json events = Json::array();
-  for (const auto& e : metrics.events())
-    events.push_back({{"time_s", e.time_s}, {"type", e.type}, {"detail", e.detail}});
+  for (const auto& e : metrics.events()) {
+    Json event = {{"time_s", e.time_s}, {"type", e.type}, {"detail", e.detail}};
+    if (e.interval) {
+      event["end_s"] = e.interval->end_s;
+      event["duration_s"] = e.interval->end_s - e.time_s;
+      event["open"] = e.interval->open;
+      event["payload_heave_p2p_m"] =
+          e.interval->payload_heave_max_m - e.interval->payload_heave_min_m;
+      event["payload_heave_max_abs_m"] = std::max(std::abs(e.interval->payload_heave_min_m),
+                                                  std::abs(e.interval->payload_heave_max_m));
+    }
+    events.push_back(std::move(event));
+  }
   j["events"] = events;
   Json counts = Json::object();
   for (const char* type : MetricsAccumulator::kEventTypes)
     counts[type] =
         metrics.event_count(type) + (std::string(type) == "divergence" && !failure.empty());
   j["event_counts"] = counts;
+  const StrokeLimitedSummary& limited = metrics.stroke_limited();
+  j["stroke_limited"] = {{"count", limited.count},
+                         {"total_s", limited.total_s},
+                         {"payload_heave_p2p_m", limited.payload_heave_p2p_m},
+                         {"payload_heave_max_abs_m", limited.payload_heave_max_abs_m}};
   if (metrics.energy()) j["energy_balance"] = EnergyBalanceJson(*metrics.energy());
   j["extremes"] = ExtremesJson(metrics.Peaks());
   if (const PhaseAccumulator* phases = metrics.phases()) {

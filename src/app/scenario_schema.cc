@@ -141,6 +141,7 @@ ScenarioSchema BuildScenarioSchema(const PluginSpec& cylinder_spec) {
   s.Add(Number("controller.rate_hz", "Hz", 1000, 1, 1e5,
                "sample rate (zero-order hold); must divide the step rate", false));
   s.Add(NominalKeys());
+  s.Add(StrokeLimitKeys());
   for (const ControllerKind& kind : ControllerKinds()) s.Add(kind.keys);
 
   s.Add(SensorLayerParams().Specs("sensors."));

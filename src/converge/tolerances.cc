@@ -62,6 +62,15 @@ std::vector<MetricTolerance> BuildMetricTable() {
        "integration error itself, first order in dt: it may halve per level; 0.01 MJ absolute"},
       {"energy_balance.residual_fraction", K::kIntegral, 1e-3, 0.5,
        "integration error as a share of the throughput: 0.1% absolute"},
+      // The stroke limiter's intervals (docs/stroke-management.md §4), whole run.
+      {"stroke_limited.count", K::kEventCount, 0, 0,
+       "intervals of the shaped set-point: a count that moves with the step is an artefact"},
+      {"stroke_limited.total_s", K::kIntegral, 0.05, 0.02,
+       "time spent limited, counted in steps: 2% plus 50 ms (the event window)"},
+      {"stroke_limited.payload_heave_p2p_m", K::kExtreme, 1e-3, 0.02,
+       "as payload_heave_p2p_m, over the limited intervals"},
+      {"stroke_limited.payload_heave_max_abs_m", K::kExtreme, 1e-3, 0.02,
+       "as payload_heave_p2p_m, over the limited intervals"},
       {"event_counts", K::kEventCount, 0, 0,
        "an event that appears or disappears with the step is an artefact: counts must be equal"},
       // The lift's phases (phases.<phase>.<key>, docs/hydro.md) use the rows above for the keys
@@ -106,6 +115,8 @@ std::vector<EventTolerance> BuildEventTable() {
        shift + "; the controller samples at its own unchanged rate"},
       {"slack_sling", kWindow_s, true, 1e3, 0.10, "N",
        shift + "; the upward hydrodynamic force at the onset: 10% plus 1 kN"},
+      {"stroke_limited", kWindow_s, false, 0, 0, "",
+       shift + "; the onset follows the measured demand, sampled at the unchanged rates"},
   };
 }
 

@@ -42,6 +42,9 @@ MetricsAccumulator::MetricsAccumulator(const Simulation& sim, double settle_s, d
       tension_tp_(kTensionHysteresis_N, has_line_ ? 16384 : 0) {
   // Room for every event type's first kMaxEventsPerType: an onset in the step loop allocates at
   // most its detail text.
+  const std::vector<std::string> diagnostics = sim.controller_diagnostic_names();
+  for (std::size_t i = 0; i < diagnostics.size(); ++i)
+    if (diagnostics[i] == "stroke_limited") diag_stroke_limited_ = static_cast<int>(i);
   counts_.reserve(std::size(kEventTypes));
   events_.reserve(std::size(kEventTypes) * kMaxEventsPerType);
   if (const auto& crane = sim.config().crane) {
@@ -129,12 +132,14 @@ void MetricsAccumulator::Add(const StepRecord& r) {
   for (const ControllerEvent& e : r.controller_events) Counted(r.time_s, e.type, e.detail);
   if (!have_line_length0_) {
     line_length0_m_ = r.line.unstretched_length_m;
+    line_length0_payload_m_ = r.payload_z_m;
     have_line_length0_ = true;
   }
   // About the moving set-point: the winch's payout added back (exactly 0 without a winch).
   const double payload = r.payload_z_m + (r.line.unstretched_length_m - line_length0_m_);
   const double err = s[sig_x_p_] - r.tracking_target_m;
   if (phases_) phases_->Add(r, err, payload);
+  TrackStrokeLimited(r, payload - line_length0_payload_m_);
   if (r.time_s < settle_s_ - 1e-12) return;
   max_line_tension_N_ = std::max(max_line_tension_N_, r.line.max_tension_N);
 
@@ -162,6 +167,47 @@ void MetricsAccumulator::Add(const StepRecord& r) {
   error_tp_.Add(err);
   stroke_tp_.Add(s[sig_x_p_]);
   if (has_line_) tension_tp_.Add(r.line.tension_top_N);
+}
+
+// An interval opens when the controller's flag rises and closes when it falls; the listed
+// event's end and payload heave are kept current, so a run cut short still reports its last
+// interval (as open).
+void MetricsAccumulator::TrackStrokeLimited(const StepRecord& r, double heave_m) {
+  if (diag_stroke_limited_ < 0 ||
+      static_cast<std::size_t>(diag_stroke_limited_) >= r.controller_diagnostics.size())
+    return;
+  const bool limited = r.controller_diagnostics[diag_stroke_limited_] > 0.5;
+  if (limited && !in_stroke_limited_) {
+    const std::int64_t listed = event_count("stroke_limited");
+    Counted(r.time_s, "stroke_limited",
+            r.measured.stroke_m > 0 ? "set-point braked at the extended soft limit"
+                                    : "set-point braked at the retracted soft limit");
+    stroke_limited_event_ =
+        listed < kMaxEventsPerType ? static_cast<std::ptrdiff_t>(events_.size()) - 1 : -1;
+    stroke_limited_start_s_ = r.time_s;
+    ++stroke_limited_.count;
+  }
+  if (limited) {
+    payload_heave_min_m_ = std::min(payload_heave_min_m_, heave_m);
+    payload_heave_max_m_ = std::max(payload_heave_max_m_, heave_m);
+    stroke_limited_.payload_heave_p2p_m = payload_heave_max_m_ - payload_heave_min_m_;
+    stroke_limited_.payload_heave_max_abs_m =
+        std::max(stroke_limited_.payload_heave_max_abs_m, std::abs(heave_m));
+    stroke_limited_.total_s += dt_s_;
+    if (stroke_limited_event_ >= 0) {
+      Event& e = events_[static_cast<std::size_t>(stroke_limited_event_)];
+      if (!e.interval) e.interval = EventInterval{r.time_s, heave_m, heave_m, true};
+      e.interval->end_s = r.time_s;
+      e.interval->payload_heave_min_m = std::min(e.interval->payload_heave_min_m, heave_m);
+      e.interval->payload_heave_max_m = std::max(e.interval->payload_heave_max_m, heave_m);
+    }
+  } else if (in_stroke_limited_ && stroke_limited_event_ >= 0) {
+    Event& e = events_[static_cast<std::size_t>(stroke_limited_event_)];
+    e.interval->end_s = r.time_s;
+    e.interval->open = false;
+    stroke_limited_event_ = -1;
+  }
+  in_stroke_limited_ = limited;
 }
 
 std::vector<SignalPeaks> MetricsAccumulator::Peaks() const {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,10 +18,28 @@ namespace ahcsim {
 
 class Simulation;
 
+// An event that lasts (stroke_limited): its end and the payload heave while it lasted, the
+// heave measured from the payload's position at the first step (metrics' moving set-point).
+struct EventInterval {
+  double end_s = 0;
+  double payload_heave_min_m = 0, payload_heave_max_m = 0;
+  bool open = true;  // still lasting at the last step seen
+};
+
 struct Event {
   double time_s;
   std::string type;  // one of MetricsAccumulator::kEventTypes
   std::string detail;
+  std::optional<EventInterval> interval = {};
+};
+
+// The stroke-limited intervals of the whole run (docs/stroke-management.md §4): their count,
+// total time and the payload heave over all of them (0 when there were none).
+struct StrokeLimitedSummary {
+  std::int64_t count = 0;
+  double total_s = 0;
+  double payload_heave_p2p_m = 0;      // max − min over every interval
+  double payload_heave_max_abs_m = 0;  // largest |heave| from the first step's position
 };
 
 // The payload heave of every metric is about the moving set-point: the true payload z plus the
@@ -96,13 +115,14 @@ class MetricsAccumulator {
   // Peaks of payload heave, tracking error, stroke and (full crane) hoist-line tension over the
   // metrics window; the recorders keep turning points, not samples.
   std::vector<SignalPeaks> Peaks() const;
+  const StrokeLimitedSummary& stroke_limited() const { return stroke_limited_; }
 
   static constexpr int kMaxEventsPerType = 50;
   // Every event type, in the order summary.json's event_counts lists them.
-  static constexpr const char* kEventTypes[] = {"end_stop",       "relief",     "cavitation",
-                                                "slack_line",     "snap_load",  "pressure_bound",
-                                                "mujoco_warning", "divergence", "fault_detected",
-                                                "safe_state",     "slack_sling"};
+  static constexpr const char* kEventTypes[] = {"end_stop",       "relief",      "cavitation",
+                                                "slack_line",     "snap_load",   "pressure_bound",
+                                                "mujoco_warning", "divergence",  "fault_detected",
+                                                "safe_state",     "slack_sling", "stroke_limited"};
   // Full crane: the per-phase statistics of the whole run (null otherwise).
   const PhaseAccumulator* phases() const { return phases_ ? &*phases_ : nullptr; }
 
@@ -116,6 +136,8 @@ class MetricsAccumulator {
 
   void CheckPressureBounds(const StepRecord& r);
   void CheckMujocoWarnings(const StepRecord& r);
+  // The controller's stroke_limited diagnostic (docs/stroke-management.md §4) => intervals.
+  void TrackStrokeLimited(const StepRecord& r, double payload_heave_m);
 
   double settle_s_, spool_limit_, dt_s_, burst_pressure_Pa_;
   int sig_P_i_, sig_P_o_, sig_P_min_substep_, sig_P_max_substep_, sig_supply_power_, sig_relief_,
@@ -125,9 +147,16 @@ class MetricsAccumulator {
   ValveOpenings relief_openings_, makeup_openings_;
   std::optional<PhaseAccumulator> phases_;
   bool have_line_length0_ = false;
-  double line_length0_m_ = 0, max_line_tension_N_ = 0;
+  double line_length0_m_ = 0, line_length0_payload_m_ = 0, max_line_tension_N_ = 0;
   std::array<int, kMujocoWarningCount> mujoco_warnings_{};  // counters seen so far
   std::array<bool, kMujocoWarningCount> in_mujoco_warning_{};
+  // Stroke-limited intervals: the diagnostic's index (−1: the controller has none), the open
+  // interval's event in events_ (−1: none, or not listed), and the run's totals.
+  int diag_stroke_limited_ = -1;
+  bool in_stroke_limited_ = false;
+  std::ptrdiff_t stroke_limited_event_ = -1;
+  double stroke_limited_start_s_ = 0, payload_heave_min_m_ = 1e300, payload_heave_max_m_ = -1e300;
+  StrokeLimitedSummary stroke_limited_;
   std::vector<Event> events_;
   std::optional<EnergyLedger> energy_;
   std::vector<std::pair<std::string, std::int64_t>> counts_;

@@ -187,7 +187,7 @@ TEST(DobAnccPlusTargets, FullCraneVariantsAsMeasuredAndBeatPredictionOffAndDobAn
   ExpectMeasured(sea, "compensation_efficiency", 0.983572);
   ExpectMeasured(sea, "compensation_efficiency_rms", 0.986087);
   ExpectMeasured(off, "max_tracking_error_m", 51.77e-3);
-  ExpectMeasured(dob, "max_tracking_error_m", 1.1960);
+  ExpectMeasured(dob, "max_tracking_error_m", 1.1795);  // 1.1960 before the stroke limiter
   // The prediction and dob_ancc_plus's other parts are what the efficiency gate cannot see:
   // without them the error is 4.8x (prediction off) and 110x (dob_ancc) larger.
   EXPECT_GT(Get(off, "max_tracking_error_m"), 3.0 * Get(sine, "max_tracking_error_m"));

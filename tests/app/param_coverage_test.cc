@@ -47,6 +47,7 @@ const std::vector<std::string> kMigratedPrefixes = {"controller.nominal.",
                                                     "controller.dob_ancc.",
                                                     "controller.dob_ancc_plus.",
                                                     "controller.supervisor.",
+                                                    "controller.stroke_limit.",
                                                     "sensors.",
                                                     "plant."};
 const std::set<std::string> kLiteralsInMigratedSections = {"controller.nominal.tip_offset_x_m",

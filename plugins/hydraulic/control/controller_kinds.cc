@@ -36,7 +36,18 @@ ControllerKind OpenLoopKind() {
           }};
 }
 
+// controller.stroke_limit.* with the full stroke of controller.nominal.stroke_m.
+StrokeLimitConfig ReadStrokeLimit(const ScenarioValues& v) {
+  StrokeLimitConfig c = StrokeLimitParams().Read(v, kStrokeLimitPrefix);
+  c.stroke_m = ReadNominalModel(v).stroke_m;
+  return c;
+}
+
 }  // namespace
+
+std::vector<KeySpec> StrokeLimitKeys() {
+  return StrokeLimitParams().Specs(kStrokeLimitPrefix);
+}
 
 std::vector<KeySpec> NominalKeys() {
   std::vector<KeySpec> keys = NominalModelParams().Specs(kNominalPrefix);
@@ -59,16 +70,22 @@ const std::vector<ControllerKind>& ControllerKinds() {
                    return std::shared_ptr<const Controller>(MakePassive());
                  }});
     k.push_back(OpenLoopKind());
-    k.push_back(Kind<PidConfig>("pid", PidParams(), [](PidConfig c) { return MakePid(c); }));
+    k.push_back(Kind<PidConfig>(
+        "pid", PidParams(), [](PidConfig c) { return MakePid(c); },
+        [](const ScenarioValues& v, PidConfig* c) { c->stroke_limit = ReadStrokeLimit(v); }));
     k.push_back(Kind<DobAnccConfig>(
         "dob_ancc", DobAnccParams(), [](DobAnccConfig c) { return MakeDobAncc(c); },
-        [](const ScenarioValues& v, DobAnccConfig* c) { c->nominal = ReadNominalModel(v); }));
+        [](const ScenarioValues& v, DobAnccConfig* c) {
+          c->nominal = ReadNominalModel(v);
+          c->stroke_limit = ReadStrokeLimit(v);
+        }));
     k.push_back(Kind<DobAnccPlusConfig>(
         "dob_ancc_plus", DobAnccPlusParams(),
         [](DobAnccPlusConfig c) { return MakeDobAnccPlus(c); },
         [](const ScenarioValues& v, DobAnccPlusConfig* c) {
           c->nominal = ReadNominalModel(v);
           c->loads = ReadNominalLoads(v);
+          c->stroke_limit = ReadStrokeLimit(v);
         }));
     return k;
   }();

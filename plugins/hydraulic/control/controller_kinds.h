@@ -30,6 +30,11 @@ struct ControllerKind {
 const std::vector<ControllerKind>& ControllerKinds();
 const ControllerKind* FindControllerKind(const std::string& name);
 
+// Scenario key prefix of the stroke limiter (stroke_shaper.h), shared by pid, dob_ancc and
+// dob_ancc_plus.
+inline const std::string kStrokeLimitPrefix = "controller.stroke_limit.";
+std::vector<KeySpec> StrokeLimitKeys();
+
 // controller.nominal.*: NominalModel and NominalLoads.
 std::vector<KeySpec> NominalKeys();
 NominalModel ReadNominalModel(const ScenarioValues& values);

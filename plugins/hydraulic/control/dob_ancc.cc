@@ -27,14 +27,16 @@ enum StateIndex : int {
   kZ2,
   kZ3,
   kSpool,
-  kStateSize
+  kStrokeLimited,
+  kShaper,  // the stroke shaper's block
+  kStateSize = kShaper + StrokeShaper::kStateSize
 };
 
 // Diagnostics are the cached slots kB1Hat.. in this order.
-constexpr std::array<const char*, 10> kDiagnosticNames = {
-    "b1_hat_N_s_per_m", "b2_hat_kg_per_m", "zeta_N", "Delta_hat_N", "x_d_m", "alpha2_Pa", "z1_m",
-    "z2_m_per_s",       "z3_Pa",           "x_v"};
-static_assert(kDiagnosticNames.size() == kStateSize - kB1Hat);
+constexpr std::array<const char*, 11> kDiagnosticNames = {
+    "b1_hat_N_s_per_m", "b2_hat_kg_per_m", "zeta_N", "Delta_hat_N",   "x_d_m", "alpha2_Pa", "z1_m",
+    "z2_m_per_s",       "z3_Pa",           "x_v",    "stroke_limited"};
+static_assert(kDiagnosticNames.size() == kShaper - kB1Hat);
 
 // Lyapunov weights T² (z1² / T² and T² s3², docs/dob-ancc.md): T = 1 s keeps the units consistent
 // with the study's numerically unweighted function.
@@ -83,7 +85,7 @@ double Project(double value, double rate, double max) {
 
 class DobAncc final : public Controller {
  public:
-  explicit DobAncc(const DobAnccConfig& config) : c_(config) {}
+  explicit DobAncc(const DobAnccConfig& config) : c_(config), shaper_(config.stroke_limit) {}
 
   std::string name() const override { return "dob_ancc"; }
   int state_size() const override { return kStateSize; }
@@ -98,6 +100,8 @@ class DobAncc final : public Controller {
     // d̂ = ζ + k12·m·x2 = -Δ̂ = 0 at t = 0.
     s[kZeta] = -c_.k12 * c_.nominal.mass_kg * first.stroke_rate_m_per_s;
     s[kXd] = first.stroke_m;
+    shaper_.Reset({first.stroke_m, first.heave_rate_m_per_s, first.heave_accel_m_per_s2},
+                  s.subspan(kShaper, StrokeShaper::kStateSize));
   }
 
   // (Measurements, stroke0, heave0, b̂1, b̂2, ζ) => x_v; advances b̂1, b̂2, ζ by dt_s (explicit
@@ -114,9 +118,15 @@ class DobAncc final : public Controller {
     const double x1 = y.stroke_m;
     const double x2 = y.stroke_rate_m_per_s;
     const double x3_bar = y.P_i_Pa - area_ratio * y.P_o_Pa;
-    const double x_d = s[kStroke0] + y.heave_m - s[kHeave0];
-    const double xd_dot = y.heave_rate_m_per_s;
-    const double xd_ddot = y.heave_accel_m_per_s2;  // ẍ_d ≡ ẍ_h: both are the MRU acceleration
+    // The reference, shaped near the stroke ends (docs/stroke-management.md); while it is not
+    // limited, ẍ_d ≡ ẍ_h: both are the MRU acceleration.
+    const std::span<double> shaper_state = s.subspan(kShaper, StrokeShaper::kStateSize);
+    const StrokeSetPoint set_point = shaper_.Shape(
+        {s[kStroke0] + y.heave_m - s[kHeave0], y.heave_rate_m_per_s, y.heave_accel_m_per_s2}, x1,
+        x2, shaper_state, dt_s);
+    const double x_d = set_point.x_m;
+    const double xd_dot = set_point.v_m_per_s;
+    const double xd_ddot = set_point.a_m_per_s2;
     const double xh_ddot = y.heave_accel_m_per_s2;  // inertial feedforward m·ẍ_h
     const double v_l = y.heave_rate_m_per_s - x2;   // payload velocity in the world
     const double g1 = v_l * std::abs(v_l);          // drag regressor v_l|v_l| (eq. 3)
@@ -206,12 +216,13 @@ class DobAncc final : public Controller {
     s[kZ2] = z2;
     s[kZ3] = z3;
     s[kSpool] = x_v;
+    s[kStrokeLimited] = StrokeShaper::Limited(shaper_state) ? 1.0 : 0.0;
     return x_v;
   }
 
   std::span<const char* const> DiagnosticNames() const override { return kDiagnosticNames; }
 
-  // (state) => b̂1, b̂2, ζ, Δ̂, x_d, α2, z1, z2, z3, x_v of the last sample
+  // (state) => b̂1, b̂2, ζ, Δ̂, x_d, α2, z1, z2, z3, x_v, stroke-limited flag of the last sample
   void Diagnostics(std::span<const double> s, std::span<double> out) const override {
     const std::size_t count = std::min(out.size(), kDiagnosticNames.size());
     for (std::size_t i = 0; i < count; ++i) out[i] = s[kB1Hat + i];
@@ -219,6 +230,7 @@ class DobAncc final : public Controller {
 
  private:
   DobAnccConfig c_;
+  StrokeShaper shaper_;
 };
 
 }  // namespace

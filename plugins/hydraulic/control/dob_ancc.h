@@ -14,6 +14,7 @@
 #include "config/param_table.h"
 #include "control/controller.h"
 #include "plugins/hydraulic/control/nominal_model.h"
+#include "plugins/hydraulic/control/stroke_shaper.h"
 
 namespace ahcsim {
 
@@ -41,7 +42,8 @@ struct DobAnccConfig {
   double b2_max_kg_per_m = 1e6;
   bool observer_enabled = true;
   bool adaptation_enabled = true;
-  double spool_limit = 1.0;  // |x_v| <= spool_limit <= 1
+  double spool_limit = 1.0;        // |x_v| <= spool_limit <= 1
+  StrokeLimitConfig stroke_limit;  // controller.stroke_limit.*: x_d shaped near the stroke ends
 };
 
 // controller.dob_ancc.* (docs/parameters.md); the nominal model is NominalModelParams().

@@ -33,7 +33,7 @@ enum Slot : int {
   kPredictor = kSpool + SpoolCompensator::kStateSize,
 };
 
-constexpr std::array<const char*, 12> kDiagnosticNames = {"x_d_m",
+constexpr std::array<const char*, 13> kDiagnosticNames = {"x_d_m",
                                                           "z1_m",
                                                           "z2_m_per_s",
                                                           "z3_Pa",
@@ -44,7 +44,8 @@ constexpr std::array<const char*, 12> kDiagnosticNames = {"x_d_m",
                                                           "heave_rate_pred_m_per_s",
                                                           "omega1_rad_per_s",
                                                           "omega2_rad_per_s",
-                                                          "x_v"};
+                                                          "x_v",
+                                                          "stroke_limited"};
 
 const ValueChecker kCheck("dob_ancc_plus: ", " is invalid: ");
 
@@ -83,13 +84,12 @@ class DobAnccPlus final : public Controller {
         observer_(c.nominal.mass_kg, c.observer_bandwidth_rad_per_s),
         predictor_(c.predictor),
         spool_(SpoolConfig(c)),
+        shaper_(c.stroke_limit),
         friction_{c.loads.b1_N_s_per_m, c.loads.F_c_N, c.loads.F_s_N, c.loads.v_s_m_per_s,
                   c.loads.v_eps_m_per_s} {}
 
   std::string name() const override { return "dob_ancc_plus"; }
-  int state_size() const override {
-    return cache_slot_ + static_cast<int>(kDiagnosticNames.size());
-  }
+  int state_size() const override { return shaper_slot_ + StrokeShaper::kStateSize; }
 
   void Reset(const Measurements& first, std::span<double> s) const override {
     std::fill(s.begin(), s.end(), 0.0);
@@ -100,6 +100,8 @@ class DobAnccPlus final : public Controller {
     spool_.Reset(0.0, SpoolState(s));
     predictor_.Reset(first.heave_m, first.heave_rate_m_per_s, first.heave_accel_m_per_s2,
                      PredictorState(s));
+    shaper_.Reset({first.stroke_m, first.heave_rate_m_per_s, first.heave_accel_m_per_s2},
+                  ShaperState(s));
   }
 
   double Command(const Measurements& y, std::span<double> s, double dt_s) const override {
@@ -138,8 +140,11 @@ class DobAnccPlus final : public Controller {
     // §5: the state τ_a ahead (eq. D7): the spool's equivalent delay plus the hold (eq. D6).
     const double x1 = est.x_m + lead_s * est.v_m_per_s + 0.5 * lead_s * lead_s * a_now;
     const double x2 = est.v_m_per_s + lead_s * a_now;
-    const double x_d = s[kStroke0] + ahead.x_m;
-    const double xd_dot = ahead.v_m_per_s, xd_ddot = ahead.a_m_per_s2;
+    // The predicted demand, shaped near the stroke ends (docs/stroke-management.md).
+    const StrokeSetPoint set_point = shaper_.Shape(
+        {s[kStroke0] + ahead.x_m, ahead.v_m_per_s, ahead.a_m_per_s2}, x1, x2, ShaperState(s), dt_s);
+    const double x_d = set_point.x_m;
+    const double xd_dot = set_point.v_m_per_s, xd_ddot = set_point.a_m_per_s2;
     const double xh_ddot = ahead.a_m_per_s2;
     const double v_l = ahead.v_m_per_s - x2;
     const double known_load_N = KnownLoad_N(x2, ahead.v_m_per_s);
@@ -157,7 +162,8 @@ class DobAnccPlus final : public Controller {
     const double z3 = x3_bar - alpha2;
 
     // Computable part of α̇2 (eq. D4): the jerk terms of the reference and of the inertial
-    // feedforward cancel; the Stribeck slope and d/dt d̂ are left to the observer.
+    // feedforward cancel (while the reference is not stroke-limited); the Stribeck slope and d/dt d̂
+    // are left to the observer.
     const double alpha2_dot =
         ((c_.loads.b1_N_s_per_m + 2.0 * c_.loads.b2_kg_per_m * std::abs(v_l)) * a_hat -
          2.0 * c_.loads.b2_kg_per_m * std::abs(v_l) * xh_ddot -
@@ -189,18 +195,20 @@ class DobAnccPlus final : public Controller {
         F_hyd_N + KnownLoad_N(est.v_m_per_s, now.v_m_per_s) + m * now.a_m_per_s2, ObserverState(s));
 
     double* cache = &s[cache_slot_];
-    const double values[kDiagnosticNames.size()] = {x_d,
-                                                    z1,
-                                                    z2,
-                                                    z3,
-                                                    alpha2,
-                                                    est.d_N,
-                                                    est.v_m_per_s,
-                                                    now.x_m,
-                                                    now.v_m_per_s,
-                                                    PredictorOmega(s, 0),
-                                                    PredictorOmega(s, 1),
-                                                    x_v};
+    const double values[kDiagnosticNames.size()] = {
+        x_d,
+        z1,
+        z2,
+        z3,
+        alpha2,
+        est.d_N,
+        est.v_m_per_s,
+        now.x_m,
+        now.v_m_per_s,
+        PredictorOmega(s, 0),
+        PredictorOmega(s, 1),
+        x_v,
+        StrokeShaper::Limited(ShaperState(s)) ? 1.0 : 0.0};
     std::copy(std::begin(values), std::end(values), cache);
     return x_v;
   }
@@ -240,6 +248,9 @@ class DobAnccPlus final : public Controller {
   std::span<double> ObserverState(std::span<double> s) const {
     return s.subspan(kObserver, CylinderObserver::kStateSize);
   }
+  std::span<double> ShaperState(std::span<double> s) const {
+    return s.subspan(static_cast<std::size_t>(shaper_slot_), StrokeShaper::kStateSize);
+  }
   std::span<double> PredictorState(std::span<double> s) const {
     return s.subspan(kPredictor, static_cast<std::size_t>(predictor_.state_size()));
   }
@@ -252,8 +263,10 @@ class DobAnccPlus final : public Controller {
   CylinderObserver observer_;
   HeavePredictor predictor_;
   SpoolCompensator spool_;
+  StrokeShaper shaper_;
   hydraulic::FrictionParams friction_;
   int cache_slot_ = kPredictor + predictor_.state_size();
+  int shaper_slot_ = cache_slot_ + static_cast<int>(kDiagnosticNames.size());
 };
 
 }  // namespace

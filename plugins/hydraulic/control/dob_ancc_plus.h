@@ -11,6 +11,7 @@
 #include "control/controller.h"
 #include "plugins/hydraulic/control/heave_predictor.h"
 #include "plugins/hydraulic/control/nominal_model.h"
+#include "plugins/hydraulic/control/stroke_shaper.h"
 
 namespace ahcsim {
 
@@ -50,6 +51,7 @@ struct DobAnccPlusConfig {
   // step, 2ζ_v/ω_v + T/2 without, T/2 for an ideal valve.
   double actuation_lead_s = -1.0;
   double spool_limit = 1.0;
+  StrokeLimitConfig stroke_limit;  // controller.stroke_limit.*: x_d shaped near the stroke ends
 };
 
 // controller.nominal.* beyond NominalModelParams(), and controller.dob_ancc_plus.* with its

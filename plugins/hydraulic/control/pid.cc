@@ -12,11 +12,23 @@ namespace ahcsim {
 namespace {
 
 // Layout of the controller state span: kStroke0, kHeave0 stored at Reset; kIntegral (the
-// integral term, volts) integrated; the rest caches the last sample for Diagnostics().
-enum StateIndex : int { kStroke0 = 0, kHeave0, kIntegral, kXd, kError, kU, kStateSize };
+// integral term, volts) integrated; kXd.. caches the last sample for Diagnostics(); then the
+// stroke shaper's block.
+enum StateIndex : int {
+  kStroke0 = 0,
+  kHeave0,
+  kIntegral,
+  kXd,
+  kError,
+  kU,
+  kStrokeLimited,
+  kShaper,
+  kStateSize = kShaper + StrokeShaper::kStateSize
+};
 
-constexpr std::array<const char*, 4> kDiagnosticNames = {"integral_V", "x_d_m", "e_m", "u_V"};
-static_assert(kDiagnosticNames.size() == kStateSize - kIntegral);
+constexpr std::array<const char*, 5> kDiagnosticNames = {"integral_V", "x_d_m", "e_m", "u_V",
+                                                         "stroke_limited"};
+static_assert(kDiagnosticNames.size() == kShaper - kIntegral);
 
 enum class AntiWindup { kConditional, kBackCalculation };
 
@@ -44,7 +56,8 @@ AntiWindup Validate(const PidConfig& c) {
 
 class Pid final : public Controller {
  public:
-  Pid(const PidConfig& config, AntiWindup anti_windup) : c_(config), anti_windup_(anti_windup) {}
+  Pid(const PidConfig& config, AntiWindup anti_windup)
+      : c_(config), anti_windup_(anti_windup), shaper_(config.stroke_limit) {}
 
   std::string name() const override { return "pid"; }
   int state_size() const override { return kStateSize; }
@@ -55,14 +68,20 @@ class Pid final : public Controller {
     s[kStroke0] = first.stroke_m;
     s[kHeave0] = first.heave_m;
     s[kXd] = first.stroke_m;
+    shaper_.Reset({first.stroke_m, first.heave_rate_m_per_s, first.heave_accel_m_per_s2},
+                  s.subspan(kShaper, StrokeShaper::kStateSize));
   }
 
   // (Measurements, stroke0, heave0, I) => x_v = k_x·sat(Kp e + I + Kd ė); advances I by dt_s
   // (explicit Euler, with anti-windup)
   double Command(const Measurements& y, std::span<double> s, double dt_s) const override {
-    const double x_d = s[kStroke0] + y.heave_m - s[kHeave0];
+    const std::span<double> shaper_state = s.subspan(kShaper, StrokeShaper::kStateSize);
+    const StrokeSetPoint set_point = shaper_.Shape(
+        {s[kStroke0] + y.heave_m - s[kHeave0], y.heave_rate_m_per_s, y.heave_accel_m_per_s2},
+        y.stroke_m, y.stroke_rate_m_per_s, shaper_state, dt_s);
+    const double x_d = set_point.x_m;
     const double e = x_d - y.stroke_m;
-    const double e_dot = y.heave_rate_m_per_s - y.stroke_rate_m_per_s;
+    const double e_dot = set_point.v_m_per_s - y.stroke_rate_m_per_s;
     const double integral_V = s[kIntegral];
     const double u_raw_V = c_.Kp_V_per_m * e + integral_V + c_.Kd_V_s_per_m * e_dot;
     const double u_V = std::clamp(u_raw_V, -c_.u_limit_V, c_.u_limit_V);
@@ -78,12 +97,13 @@ class Pid final : public Controller {
     s[kXd] = x_d;
     s[kError] = e;
     s[kU] = u_V;
+    s[kStrokeLimited] = StrokeShaper::Limited(shaper_state) ? 1.0 : 0.0;
     return std::clamp(c_.k_x_per_V * u_V, -1.0, 1.0);
   }
 
   std::span<const char* const> DiagnosticNames() const override { return kDiagnosticNames; }
 
-  // (state) => integral term, x_d, e, u of the last sample
+  // (state) => integral term, x_d, e, u, stroke-limited flag of the last sample
   void Diagnostics(std::span<const double> s, std::span<double> out) const override {
     const std::size_t count = std::min(out.size(), kDiagnosticNames.size());
     for (std::size_t i = 0; i < count; ++i) out[i] = s[kIntegral + i];
@@ -92,6 +112,7 @@ class Pid final : public Controller {
  private:
   PidConfig c_;
   AntiWindup anti_windup_;
+  StrokeShaper shaper_;
 };
 
 }  // namespace

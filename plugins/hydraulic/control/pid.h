@@ -1,7 +1,8 @@
 // PID stroke controller of the source study, eq. (26) corrected (docs/paper-errata.md):
 //   u = Kp·e + Ki·∫e dt + Kd·ė,  e = x_d - x_p,  ė = ẋ_d - ẋ_p (measured rates),
 //   u clamped to ±u_limit_V, spool command x_v = k_x·u.
-// x_d = stroke(0) + heave - heave(0), from measurements only.
+// x_d = stroke(0) + heave - heave(0), from measurements only, shaped by the stroke limiter
+// (stroke_shaper.h) near the ends of the stroke.
 //
 // Anti-windup (anti_windup):
 //   "conditional"      conditional integration (clamping): the integral is frozen while u is
@@ -14,6 +15,7 @@
 
 #include "config/param_table.h"
 #include "control/controller.h"
+#include "plugins/hydraulic/control/stroke_shaper.h"
 
 namespace ahcsim {
 
@@ -25,6 +27,7 @@ struct PidConfig {
   double u_limit_V = 10.0;
   std::string anti_windup = "conditional";  // "conditional" | "back_calculation"
   double tracking_time_s = 1.0;             // back-calculation time constant T_t
+  StrokeLimitConfig stroke_limit;           // controller.stroke_limit.*
 };
 
 // controller.pid.* (docs/parameters.md).

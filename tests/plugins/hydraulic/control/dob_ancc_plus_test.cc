@@ -72,7 +72,7 @@ TEST(DobAnccPlus, AllStateLivesInTheSpan) {
     ASSERT_LE(std::abs(ua), 1.0);
   }
   EXPECT_EQ(a, b);
-  EXPECT_EQ(ctrl->DiagnosticNames().size(), 12u);
+  EXPECT_EQ(ctrl->DiagnosticNames().size(), 13u);  // the last is stroke_limited
 }
 
 TEST(DobAnccPlus, PredictionSwitchChangesTheReference) {

@@ -1,0 +1,71 @@
+// Stroke management (docs/stroke-management.md): a set-point shaper shared by the stroke
+// controllers (pid, dob_ancc, dob_ancc_plus). While the compensation demand stays inside the
+// soft limits ±(L/2 − margin) it passes the demand through unchanged. When the demand's stopping
+// point at the stated deceleration (eq. S1), or the measured stroke's, lies beyond a soft limit,
+// the shaped set-point takes over: it follows the demand at a speed bounded by the discrete
+// braking speed of eq. S3, so it comes to rest at the soft limit with deceleration
+// max_decel_m_per_s2 and never passes it, and it returns to the demand at return_rate_per_s
+// (eq. S4) once the demand turns back. It reads only the demand (built from measurements), the
+// measured stroke and stroke rate, and configuration.
+#pragma once
+
+#include <span>
+
+#include "config/param_table.h"
+
+namespace ahcsim {
+
+struct StrokeLimitConfig {
+  bool enabled = true;
+  double stroke_m = 7.0;  // full stroke L, from controller.nominal.stroke_m (not a key here)
+  // Soft limits at ±(L/2 − soft_margin_m): room for the tracking error while braking.
+  double soft_margin_m = 0.15;
+  double max_decel_m_per_s2 = 1.0;  // braking deceleration of the set-point (eq. S3)
+  double return_rate_per_s = 2.0;   // k_r of eq. S4: how fast the set-point rejoins the demand
+  // The set-point rejoins the demand (and stops being limited) within this distance.
+  double rejoin_tolerance_m = 1e-3;
+};
+
+// controller.stroke_limit.* (docs/parameters.md); stroke_m comes from controller.nominal.
+const ParamTable<StrokeLimitConfig>& StrokeLimitParams();
+
+// A set-point: position along the stroke, its rate and acceleration.
+struct StrokeSetPoint {
+  double x_m = 0, v_m_per_s = 0, a_m_per_s2 = 0;
+};
+
+class StrokeShaper {
+ public:
+  // State slots: shaped position and rate of the last sample, and the limited flag (0/1).
+  static constexpr int kStateSize = 3;
+
+  // Throws std::invalid_argument "stroke_limit.<field>: ..." on an invalid configuration.
+  explicit StrokeShaper(const StrokeLimitConfig& config);
+
+  // (first demand) => the state of a transparent shaper at that demand.
+  void Reset(const StrokeSetPoint& demand, std::span<double> state) const;
+  // (demand, measured stroke and rate, state) => the set-point to track over the coming period
+  // dt_s; advances the state. Exactly the demand while not limited.
+  StrokeSetPoint Shape(const StrokeSetPoint& demand, double stroke_m, double stroke_rate_m_per_s,
+                       std::span<double> state, double dt_s) const;
+  // (state after Shape) => true while the set-point is shaped (a stroke_limited interval).
+  static bool Limited(std::span<const double> state) { return state[kLimited] > 0.5; }
+
+  double soft_limit_m() const { return soft_limit_m_; }
+
+  // Eq. S3: the largest speed toward a limit `distance_m` away from which braking at `decel` in
+  // steps of dt_s (v_{n+1} = v_n − decel·dt, x_{n+1} = x_n + v_{n+1}·dt) comes to rest at it:
+  //   v = decel·dt·(√(1/4 + 2·d/(decel·dt²)) − 1/2)   (→ √(2·decel·d) as dt → 0).
+  static double BrakingSpeed_m_per_s(double distance_m, double decel_m_per_s2, double dt_s);
+
+ private:
+  enum Slot : int { kX = 0, kV, kLimited };
+  // Eq. S1: a motion at x with rate v, braked at max_decel in steps of dt_s, stops beyond a soft
+  // limit: |v| exceeds the braking speed of eq. S3 for the stroke left ahead of it.
+  bool StopsBeyondSoftLimit(double x_m, double v_m_per_s, double dt_s) const;
+
+  StrokeLimitConfig c_;
+  double soft_limit_m_;
+};
+
+}  // namespace ahcsim

@@ -88,9 +88,10 @@ endforeach()
 # state 4 at heading 150 deg with the rigid (locked) crane to t = 220 s, and at heading 120 deg,
 # Hs 3.0 m, seed 7 (docs/convergence.md "CTest cases"). At 150° every metric and event agrees.
 # At 120°/Hs 3 m the compensator is far past its 7 m stroke (tip p2p 15.3 m): it rides its end
-# stops, and the payload p2p moves with the step; pending until the controller manages its
-# stroke (issue 17 part 6). Enable with -DAHCSIM_CONVERGE_PENDING=ON, run with
-# `ctest -L converge_crane`.
+# stops, and the payload p2p moves with the step. The stroke limiter (issue 17 part 6) keeps
+# the set-point inside the stroke, but there the line load back-drives the cylinder at full
+# spool into the stop (docs/stroke-management.md §5): still pending. Enable with
+# -DAHCSIM_CONVERGE_PENDING=ON, run with `ctest -L converge_crane`.
 set(AHCSIM_CRANE_PINS --set run.timestep_s=0.001 --set run.duration_s=220 --set sea.type=ittc
     --set sea.T1_s=8.8 --set crane.joints=locked --set controller.type=dob_ancc
     --set line.length_m=60 --set crane.structure=rigid)

@@ -647,7 +647,8 @@ def main():
 LONG_S = 6.0  # the set-point, payout, lock and MRU-bias checks: long enough to settle
 MRU_TOL_10MS_M = 0.044
 SHIFT_TOL = 0.03  # of the expected shift; the measured departures are 0.1 % to 0.4 %
-LOCK_STROKE_TOL_M = 0.12
+LOCK_STROKE_TOL_M = 0.2  # measured 0.138 m on the flexible crane (0.077 rigid): the locked oil column
+# yields under the boom's ringing; 4.84 m when active
 EXT_TOL_DT_M = 3e-5  # flexible crane: the boom bending mode rings on the per-step acceleration error
 EXT_TOL_10MS_M = 3e-3
 

@@ -123,14 +123,14 @@ ahcsim_converge_case(crane_realistic_sea_state4_rigid scenarios/crane_realistic_
 # tolerance on the heave ratio (docs/convergence.md "Tolerances").
 ahcsim_converge_case(faults_crane_valve_stuck scenarios/faults/crane_valve_stuck.toml
                      "converge;converge_crane" FALSE)
-# The default scenario as shipped, 600 s (issue 15 "Done when"): on the rigid crane it converges;
-# on the flexible crane (the shipped default since issue 16) the makeup openings after the one
-# extended end-stop hit at 207.8 s differ (5 at dt, 6 at dt/4): pending until the controller
-# manages its stroke (docs/convergence.md "CTest cases").
+# The default scenario as shipped, 600 s (issue 15 "Done when"), on the flexible crane (the
+# shipped default) and the rigid one. Before stroke management the flexible case's makeup
+# openings after its one extended end-stop hit at 207.8 s differed (5 at dt, 6 at dt/4); the
+# stroke limiter brakes the set-point instead and it converges (docs/convergence.md).
 ahcsim_converge_case(crane_sea_state4_rigid scenarios/crane_sea_state4.toml
                      "converge;converge_crane" FALSE --set crane.structure=rigid)
 ahcsim_converge_case(crane_sea_state4 scenarios/crane_sea_state4.toml
-                     "converge;converge_crane;converge_pending" TRUE)
+                     "converge;converge_crane" FALSE)
 
 # ahcsim as a library (docs/embedding.md): install to a scratch prefix, build
 # examples/embed_plugin from it alone (find_package and pkg-config) and run it.

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +19,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "tests/app/cli_util.h"
 
 namespace {
 
@@ -235,7 +238,16 @@ INSTANTIATE_TEST_SUITE_P(
         FaultFree{"montecarlo_realistic_sine", "realistic_sine", "dob_ancc_plus", 12, 20.0},
         FaultFree{"montecarlo_realistic_sea_state4", "realistic_sea_state4", "pid", 12, 20.0},
         FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "pid", 6, 15.0},
-        FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "dob_ancc", 6, 15.0}),
+        FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "dob_ancc", 6, 15.0},
+        // The single-chamber flow check (docs/faults.md §3.3) on the crane, every controller.
+        FaultFree{"montecarlo_crane_realistic_sine", "crane_realistic_sine", "dob_ancc_plus", 4,
+                  15.0},
+        FaultFree{"montecarlo_crane_realistic_sea_state4", "crane_realistic_sea_state4", "pid", 3,
+                  15.0},
+        FaultFree{"montecarlo_crane_realistic_sea_state4", "crane_realistic_sea_state4", "dob_ancc",
+                  3, 15.0},
+        FaultFree{"montecarlo_crane_realistic_sea_state4", "crane_realistic_sea_state4",
+                  "dob_ancc_plus", 3, 15.0}),
     [](const ::testing::TestParamInfo<FaultFree>& p) {
       return std::string(p.param.set).substr(11) + "_" + p.param.controller;
     });
@@ -345,6 +357,173 @@ INSTANTIATE_TEST_SUITE_P(CutDown, SupervisorFaultMonteCarlo,
                                            FaultCase{"dob_ancc", "supply_loss", 3.0}),
                          [](const ::testing::TestParamInfo<FaultCase>& p) {
                            return std::string(p.param.fault) + "_" + p.param.controller;
+                         });
+
+// The sampled parameters of one case of a sweep's manifest (which lists every case, also after
+// `--case`), by its index part "sNNNN" (a re-run with other [set] lines lists the
+// same values under other hashes).
+nlohmann::json CaseParams(const fs::path& out, const std::string& id) {
+  const std::string index = id.substr(0, id.find('-'));
+  const auto manifest = nlohmann::json::parse(Slurp(out / "sweep.json"));
+  for (const auto& c : manifest.at("cases"))
+    if (c.at("id").get<std::string>().rfind(index + "-", 0) == 0) return c.at("params");
+  ADD_FAILURE() << id << " not in " << out / "sweep.json";
+  return nlohmann::json::object();
+}
+
+// The crane sine stuck-spool study's slowest samples (COUNT=20 STUDY=faults
+// bench/supervisor_montecarlo.sh, docs/faults.md §7.1), each re-run alone from its id to a little
+// past its detection. In all three one chamber cavitates while the spool is stuck open, and
+// before the single-chamber flow check (§3.3) every valve check paused there: PID s0003 and
+// s0018 were detected after 1.914 s and 1.395 s (now 0.069 s and 0.040 s), dob_ancc_plus s0006
+// after 7.197 s (now 4.977 s: the spool stuck at −0.58 of a command saturated at −1 passes the
+// flow check's 30 % gain allowance until the command swings, §8). Bounds: the measured value
+// plus 0.2 s for the first two (the latency of a judgement a few samples later), and 5.5 s for
+// s0006, which fails on the old code. About 6 CPU-seconds.
+struct StuckSample {
+  const char* controller;
+  const char* id;     // sample id of the 20-sample design with the sampled fault time
+  double duration_s;  // just past the detection
+  double bound_s;     // detection latency bound
+};
+
+void PrintTo(const StuckSample& c, std::ostream* out) {
+  *out << c.controller << "_" << c.id;
+}
+
+class CraneStuckSpoolSample : public ::testing::TestWithParam<StuckSample> {};
+
+TEST_P(CraneStuckSpoolSample, DetectedByTheFlowCheckWithinItsBound) {
+  const StuckSample& c = GetParam();
+  const std::string key = "faults.valve_stuck.start_s";
+  const fs::path dir = TempDir(std::string("stuck_") + c.controller + "_" + c.id);
+  const fs::path sweep = WriteSweep(
+      dir, {"montecarlo_crane_realistic_sine", "crane_realistic_sine", 20,
+            "controller.type = \"" + std::string(c.controller) + "\"\nrun.duration_s = " +
+                std::to_string(c.duration_s) + "\nmetrics.settle_s = 1.0\n",
+            key + " = { dist = \"uniform\", min = 5, max = 25 }\n"});
+  const fs::path out = dir / "out";
+  const std::string cmd = std::string(AHCSIM_BINARY) + " sweep " + sweep.string() + " --case " +
+                          c.id + " -q -o " + out.string() + " 2>/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const nlohmann::json params = CaseParams(out, c.id);
+  const double start = std::stod(params.at(key).get<std::string>());
+  const auto j = nlohmann::json::parse(Slurp(out / "cases" / (std::string(c.id) + ".json")));
+  const nlohmann::json& s = j.at("summary");
+  double detected = -1.0;
+  std::string detector;
+  for (const auto& e : s.at("events")) {
+    if (e.at("type") != "fault_detected") continue;
+    detected = e.at("time_s").get<double>();
+    const std::string detail = e.at("detail");
+    detector = detail.substr(0, detail.find(':'));
+    break;
+  }
+  ASSERT_GE(detected, start) << "not detected, or an alarm before the fault" << Alarms(s);
+  std::printf("%s %s: fault at %.3f s, %s after %.3f s\n", c.controller, c.id, start,
+              detector.c_str(), detected - start);
+  EXPECT_LE(detected - start, c.bound_s);
+  EXPECT_EQ(detector, "valve_flow_mismatch");
+  EXPECT_EQ(s.at("event_counts").at("end_stop").get<int>(), 0);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Study, CraneStuckSpoolSample,
+                         ::testing::Values(StuckSample{"pid", "s0003-8d5dbc5d3716", 11.5, 0.27},
+                                           StuckSample{"pid", "s0018-0edee5ed3d46", 21.0, 0.24},
+                                           StuckSample{"dob_ancc_plus", "s0006-bf7f0a2222d4", 19.5,
+                                                       5.5}),
+                         [](const ::testing::TestParamInfo<StuckSample>& p) {
+                           return std::string(p.param.controller) + "_" +
+                                  std::string(p.param.id).substr(0, 5);
+                         });
+
+// Graceful degradation on the 3 m sine set (issue 17 part 2, docs/robustness.md "Capacity-limited
+// samples"): samples whose valve cannot deliver the demanded flow under load (flow margin < 0)
+// hit no end stop, open no relief valve after the settle time, and keep their max error within
+// the error of a pure flow-saturated compensator from the sample's own shortfall plus the
+// controller's own allowance (the 50 mm worst-sample target of the 2.5 m set):
+//   ė_sat = |v_d| − v_avail while behind or saturated, e_sat ≥ 0                         (G2)
+// with v_d the heave rate (the demanded piston speed) and v_avail the loaded speed limit
+// (F1)/(F2) at the delivered force, written out here as an independent reference. The three
+// samples with the most negative margins of the first 80 of the 200-sample design (60 s:
+// margins −0.043, −0.037, −0.034); 40 s each, metrics over the last 20 s. About 3 CPU-seconds.
+struct ShortfallSample {
+  const char* id;
+};
+
+void PrintTo(const ShortfallSample& c, std::ostream* out) {
+  *out << c.id;
+}
+
+class CapacityLimitedSample : public ::testing::TestWithParam<ShortfallSample> {};
+
+// (F1)/(F2) of docs/robustness.md with the plant's default areas and tank pressure
+// (plugins/hydraulic/README.md: A_i 0.01113 m², A_o 0.0056 m², P_t 0), which the 3 m set keeps.
+double LoadedSpeedLimit(double k_v, double P_s_Pa, double F_h_N, bool extending) {
+  const double A_i = 0.01113, A_o = 0.0056, P_t = 0.0;
+  const double rhs =
+      extending ? A_i * P_s_Pa - A_o * P_t - F_h_N : F_h_N + A_o * P_s_Pa - A_i * P_t;
+  return k_v * std::sqrt(std::max(rhs, 0.0) / (A_i * A_i * A_i + A_o * A_o * A_o));
+}
+
+TEST_P(CapacityLimitedSample, NoStopNoReliefErrorWithinTheShortfall) {
+  const fs::path dir = TempDir(std::string("m3_") + GetParam().id);
+  fs::create_directories(dir);
+  std::string text = Slurp(kSource / "scenarios/montecarlo_realistic_sine_3m.toml");
+  Replace(
+      &text, "base = \"realistic_sine.toml\"",
+      "base = \"" + (kSource / "scenarios/realistic_sine.toml").string() + "\"\ntimeseries = true");
+  Replace(&text, "[set]\n", "[set]\nrun.duration_s = 40.0\n");
+  const fs::path sweep = dir / "m3.toml";
+  std::ofstream(sweep) << text;
+  const fs::path out = dir / "out";
+  const std::string id = GetParam().id;
+  const std::string cmd = std::string(AHCSIM_BINARY) + " sweep " + sweep.string() + " --case " +
+                          id + " -q -o " + out.string() + " 2>/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const nlohmann::json params = CaseParams(out, id);
+  const double k_v = std::stod(params.at("plant.k_v").get<std::string>());
+  const double P_s = std::stod(params.at("plant.P_s_Pa").get<std::string>());
+  const auto j = nlohmann::json::parse(Slurp(out / "cases" / (id + ".json")));
+  const nlohmann::json& s = j.at("summary");
+  EXPECT_LT(j.at("flow").at("margin").get<double>(), 0.0);  // capacity-limited
+  EXPECT_EQ(s.at("event_counts").at("end_stop").get<int>(), 0);
+  EXPECT_EQ(s.at("event_counts").at("fault_detected").get<int>(), 0) << Alarms(s);
+  const double settle_s = s.at("metrics_settle_s").get<double>();
+  for (const auto& e : s.at("events"))
+    EXPECT_FALSE(e.at("type") == "relief" && e.at("time_s").get<double>() >= settle_s)
+        << "relief at " << e.at("time_s");
+  const auto cols = ahcsim::cli_test::ReadCsvColumns(out / "cases" / id / "timeseries.csv");
+  ASSERT_FALSE(cols.empty()) << "no time series";
+  const auto& t = cols.at("time");
+  const auto& v_d = cols.at("v_h_m_per_s");
+  const auto& F_h = cols.at("F_hydraulic_N");
+  double e_sat = 0.0, e_sat_max = 0.0;
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    if (t[k] < settle_s) continue;
+    const double v_avail = LoadedSpeedLimit(k_v, P_s, F_h[k], v_d[k] > 0.0);
+    e_sat = std::max(0.0, e_sat + (std::abs(v_d[k]) - v_avail) * (t[k] - t[k - 1]));
+    e_sat_max = std::max(e_sat_max, e_sat);
+  }
+  const double max_error = s.at("max_tracking_error_m").get<double>();
+  std::printf("%s: max error %.1f mm, e_sat %.1f mm\n", id.c_str(), max_error * 1e3,
+              e_sat_max * 1e3);
+  // Measured: s0062 221 mm against e_sat 175 mm (s0050 163 / 140, s0016 158 / 128). No
+  // controller beats the valve: a max error well below e_sat would mean the reference or the
+  // margin is wrong.
+  EXPECT_GT(e_sat_max, 0.02);
+  EXPECT_GE(max_error, 0.8 * e_sat_max);
+  EXPECT_LE(max_error, e_sat_max + 0.050);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Study, CapacityLimitedSample,
+                         ::testing::Values(ShortfallSample{"s0062-b0ed773d4db4"},
+                                           ShortfallSample{"s0050-20bead651c87"},
+                                           ShortfallSample{"s0016-29c0180cff99"}),
+                         [](const ::testing::TestParamInfo<ShortfallSample>& p) {
+                           return std::string(p.param.id).substr(0, 5);
                          });
 
 }  // namespace

@@ -102,6 +102,11 @@ struct FaultSupervisorConfig {
   // the anti-cavitation valves may be flowing (the nominal model has neither).
   double flow_check_min_Pa = 0.5e6;
   double flow_check_max_Pa = 24e6;
+  // While one chamber is outside that band, or is the supply-fed one within twice the supply
+  // tolerance of P_s (uninformative), the other still obeys continuity (neither valve flows
+  // inside the band) and is judged alone against this multiple of the threshold (1: the same;
+  // no fault-free Monte Carlo sample came near it, docs/faults.md §3.3).
+  double single_chamber_threshold_factor = 1.0;
   // The pressure-stale check ignores readings in (0, pressure_stale_floor_Pa): below
   // atmospheric a chamber is cavitating, held at the vapour floor while the piston moves.
   double pressure_stale_floor_Pa = 1.0e5;

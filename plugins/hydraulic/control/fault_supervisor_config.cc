@@ -50,6 +50,9 @@ void Validate(const FaultSupervisorConfig& c) {
     RequirePositive(field, value);
   RequireNonNegative("arming_s", c.arming_s);
   RequireNonNegative("flow_residual_fraction", c.flow_residual_fraction);
+  if (!(std::isfinite(c.single_chamber_threshold_factor) &&
+        c.single_chamber_threshold_factor >= 1.0))
+    Refuse("single_chamber_threshold_factor", c.single_chamber_threshold_factor, "finite and >= 1");
   RequireNonNegative("stroke_range_margin_m", c.stroke_range_margin_m);
   RequireAbove("pressure_max_Pa", c.pressure_max_Pa, "pressure_min_Pa", c.pressure_min_Pa);
   RequirePositive("flow_residual_m_per_s", c.flow_residual_m_per_s);

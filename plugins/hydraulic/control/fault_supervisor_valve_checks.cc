@@ -98,11 +98,12 @@ double ValveChecks::Check(const Measurements& y, bool armed, double dt, const Su
   };
   const double v_i = rate_i(u, n.beta_Pa, n.P_s_Pa), v_o = rate_o(u, n.beta_Pa, n.P_s_Pa);
   s->predicted_rate_m_per_s = 0.5 * (v_i + v_o);
-  const bool in_band = std::min(y.P_i_Pa, y.P_o_Pa) > c_.flow_check_min_Pa &&
-                       std::max(y.P_i_Pa, y.P_o_Pa) < c_.flow_check_max_Pa &&
-                       !AtEndStop(y.stroke_m, c_);
+  const auto chamber_in_band = [&](double P) {
+    return P > c_.flow_check_min_Pa && P < c_.flow_check_max_Pa;
+  };
+  const bool i_in_band = chamber_in_band(y.P_i_Pa), o_in_band = chamber_in_band(y.P_o_Pa);
   FlowCheckState& f = s->flow;
-  if (!in_band) {
+  if ((!i_in_band && !o_in_band) || AtEndStop(y.stroke_m, c_)) {
     // Nor does the model know the stroke rate there: a cavitating chamber at its makeup
     // pressure, or one against its relief, does not obey continuity, and a stalled cylinder
     // (load at capacity, spool saturated, the rod chamber at supply and the piston chamber
@@ -112,6 +113,15 @@ double ValveChecks::Check(const Measurements& y, bool armed, double dt, const Su
     s->response.age_s = -1.0;          // and the response filters restart after it
     f.restart = 1.0;  // nor does the flow residual carry a relief or makeup stretch
     return s->predicted_rate_m_per_s;
+  }
+  const bool both_in_band = i_in_band && o_in_band;
+  if (!both_in_band) {
+    // One chamber at its makeup or relief pressure (docs/faults.md §3.3): the model's stroke
+    // rate means nothing for stroke_stale and the response check pauses, as above; the other
+    // chamber still obeys continuity and the flow check judges it alone (below).
+    s->predicted_rate_m_per_s = 0.0;
+    s->response.anchor_time_s = -1.0;
+    s->response.age_s = -1.0;
   }
   if (f.restart != 0.0) {
     f.residual_i = f.residual_o = f.model_i = f.model_o = 0.0;
@@ -143,18 +153,36 @@ double ValveChecks::Check(const Measurements& y, bool armed, double dt, const Su
   // Inside the interval the residual decays geometrically toward 0: flushed below 1e-12 m/s
   // (no physical meaning) so that it never reaches the subnormal range.
   const auto flush = [](double r) { return std::abs(r) < 1e-12 ? 0.0 : r; };
-  f.residual_i = flush(f.residual_i + a * ((vm - near_i) - f.residual_i));
-  f.residual_o = flush(f.residual_o + a * ((vm - near_o) - f.residual_o));
-  f.model_i += a * (near_i - f.model_i);
-  f.model_o += a * (near_o - f.model_o);
+  // A chamber outside the band restarts from 0 when it returns (as after a pause).
+  f.residual_i = i_in_band ? flush(f.residual_i + a * ((vm - near_i) - f.residual_i)) : 0.0;
+  f.residual_o = o_in_band ? flush(f.residual_o + a * ((vm - near_o) - f.residual_o)) : 0.0;
+  f.model_i = i_in_band ? f.model_i + a * (near_i - f.model_i) : 0.0;
+  f.model_o = o_in_band ? f.model_o + a * (near_o - f.model_o) : 0.0;
   const double r_i = f.residual_i, r_o = f.residual_o;
   const auto threshold = [&](double model) {
     return c_.flow_residual_m_per_s + c_.flow_residual_fraction * std::abs(model);
   };
-  f.margin = r_i * r_o > 0.0 ? std::min(std::abs(r_i) / threshold(f.model_i),
-                                        std::abs(r_o) / threshold(f.model_o))
-                             : 0.0;
-  if (f.margin > 1.0) trips->Trip(kValveFlowMismatch, std::abs(r_i) < std::abs(r_o) ? r_i : r_o);
+  // The supply-fed chamber's rate is uncertain by the supply pressure's tolerance: while its
+  // drop P_s − P is within twice that tolerance the admissible interval spans from little to
+  // full flow and the chamber says nothing (as for x̂ below); the tank-fed one is judged alone.
+  const double supply_tolerance_Pa = 2.0 * c_.supply_pressure_fraction * n.P_s_Pa;
+  const bool i_uninformative = x_lo > 0.0 && n.P_s_Pa - y.P_i_Pa < supply_tolerance_Pa;
+  const bool o_uninformative = x_hi < 0.0 && n.P_s_Pa - y.P_o_Pa < supply_tolerance_Pa;
+  const bool judge_i = i_in_band && !i_uninformative, judge_o = o_in_band && !o_uninformative;
+  if (judge_i && judge_o) {
+    f.margin = r_i * r_o > 0.0 ? std::min(std::abs(r_i) / threshold(f.model_i),
+                                          std::abs(r_o) / threshold(f.model_o))
+                               : 0.0;
+    if (f.margin > 1.0) trips->Trip(kValveFlowMismatch, std::abs(r_i) < std::abs(r_o) ? r_i : r_o);
+  } else if (judge_i || judge_o) {
+    const double r = judge_i ? r_i : r_o;
+    f.margin = std::abs(r) /
+               (c_.single_chamber_threshold_factor * threshold(judge_i ? f.model_i : f.model_o));
+    if (f.margin > 1.0) trips->Trip(kValveFlowMismatch, r);
+  } else {
+    f.margin = 0.0;
+  }
+  if (!both_in_band) return s->predicted_rate_m_per_s;
 
   // The spool position the measured flows imply: Q_i = k_v x̂ √Δp_i and Q_o = k_v x̂ √Δp_o
   // solved for x̂ in least squares, x̂ = (Q_i √Δp_i + Q_o √Δp_o) / (k_v (Δp_i + Δp_o)), so a
@@ -163,7 +191,6 @@ double ValveChecks::Check(const Measurements& y, bool armed, double dt, const Su
   // The supply-side orifice's drop P_s − P is uncertain by the supply pressure's tolerance;
   // while it is within twice that tolerance its flow says nothing reliable about the spool
   // (near saturation a 5 % P_s error halves or doubles √Δp), and it is left out.
-  const double supply_tolerance_Pa = 2.0 * c_.supply_pressure_fraction * n.P_s_Pa;
   const auto implied_spool = [&](double beta) {
     const double Q_i = n.A_i_m2 * y.stroke_rate_m_per_s + Q_leak + V_i / beta * dPi;
     const double Q_o = n.A_o_m2 * y.stroke_rate_m_per_s + Q_leak - V_o / beta * dPo;
@@ -262,11 +289,11 @@ void ValveChecks::CheckSupply(const Measurements& y, double command, double dt, 
   // and the slowest spool both beyond the threshold, the same way. A spool that has only just
   // been commanded open (e.g. a cylinder braked to rest by the stroke limiter, its command
   // crossing zero) may still be shut, and then both chambers sit low with the supply intact.
-  const bool open_for_every_spool =
-      std::abs(command) > c_.supply_collapse_min_spool &&
-      std::abs(s->slowest.x) > c_.supply_collapse_min_spool && command * s->slowest.x > 0.0;
-  const bool collapsed = highest_Pa < c_.supply_collapse_Pa && open_for_every_spool &&
-                         !AtEndStop(y.stroke_m, c_);
+  const bool open_for_every_spool = std::abs(command) > c_.supply_collapse_min_spool &&
+                                    std::abs(s->slowest.x) > c_.supply_collapse_min_spool &&
+                                    command * s->slowest.x > 0.0;
+  const bool collapsed =
+      highest_Pa < c_.supply_collapse_Pa && open_for_every_spool && !AtEndStop(y.stroke_m, c_);
   s->collapse_time_s = collapsed ? s->collapse_time_s + dt : 0.0;
   if (s->collapse_time_s >= c_.supply_collapse_s - kTimeSlack * dt)
     trips->Trip(kSupplyLost, highest_Pa);

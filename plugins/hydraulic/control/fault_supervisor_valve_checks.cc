@@ -289,11 +289,11 @@ void ValveChecks::CheckSupply(const Measurements& y, double command, double dt, 
   // and the slowest spool both beyond the threshold, the same way. A spool that has only just
   // been commanded open (e.g. a cylinder braked to rest by the stroke limiter, its command
   // crossing zero) may still be shut, and then both chambers sit low with the supply intact.
-  const bool open_for_every_spool = std::abs(command) > c_.supply_collapse_min_spool &&
-                                    std::abs(s->slowest.x) > c_.supply_collapse_min_spool &&
-                                    command * s->slowest.x > 0.0;
-  const bool collapsed =
-      highest_Pa < c_.supply_collapse_Pa && open_for_every_spool && !AtEndStop(y.stroke_m, c_);
+  const bool open_for_every_spool =
+      std::abs(command) > c_.supply_collapse_min_spool &&
+      std::abs(s->slowest.x) > c_.supply_collapse_min_spool && command * s->slowest.x > 0.0;
+  const bool collapsed = highest_Pa < c_.supply_collapse_Pa && open_for_every_spool &&
+                         !AtEndStop(y.stroke_m, c_);
   s->collapse_time_s = collapsed ? s->collapse_time_s + dt : 0.0;
   if (s->collapse_time_s >= c_.supply_collapse_s - kTimeSlack * dt)
     trips->Trip(kSupplyLost, highest_Pa);

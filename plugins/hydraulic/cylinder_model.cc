@@ -9,12 +9,40 @@ namespace {
 constexpr double kAtmosphere_Pa = 101325.0;
 }  // namespace
 
+namespace {
+double BulkModulusOf(const AirRatio& air, const CylinderParams& p) {
+  const double X = p.air_fraction, n = p.air_polytropic_n, P = air.P_Pa, r = air.r;
+  return ((1.0 - X) + X * r) / ((1.0 - X) / p.beta_Pa + X * r / (n * P));
+}
+}  // namespace
+
+AirRatio AirRatioAt(double P_Pa, const CylinderParams& p) {
+  const double P = std::max(P_Pa, p.vapour_pressure_Pa);
+  return {P, std::pow(kAtmosphere_Pa / P, 1.0 / p.air_polytropic_n)};
+}
+
+AirRatio AirRatioNear(double P_Pa, const AirRatio& anchor, const CylinderParams& p) {
+  const double P = std::max(P_Pa, p.vapour_pressure_Pa);
+  const double delta = (P - anchor.P_Pa) / anchor.P_Pa;
+  if (!(std::abs(delta) <= kAirSeriesMaxRelChange)) return AirRatioAt(P, p);
+  // (1 + δ)^(−a) = 1 + c₁δ(1 + (c₂/c₁)δ(1 + …)), c_k/c_{k−1} = (−a − k + 1)/k, by Horner.
+  constexpr int kTerms = 8;
+  constexpr double kInverse[kTerms + 1] = {0,       1,       1.0 / 2, 1.0 / 3, 1.0 / 4,
+                                           1.0 / 5, 1.0 / 6, 1.0 / 7, 1.0 / 8};
+  const double a = 1.0 / p.air_polytropic_n;
+  double sum = 1.0;
+  for (int k = kTerms; k >= 1; --k) sum = 1.0 + delta * ((-a - (k - 1)) * kInverse[k]) * sum;
+  return {P, anchor.r * sum};
+}
+
 double EffectiveBulkModulus_Pa(double P_Pa, const CylinderParams& p) {
   if (p.air_fraction <= 0.0) return p.beta_Pa;
-  const double P = std::max(P_Pa, p.vapour_pressure_Pa);
-  const double X = p.air_fraction, n = p.air_polytropic_n;
-  const double r = std::pow(kAtmosphere_Pa / P, 1.0 / n);
-  return ((1.0 - X) + X * r) / ((1.0 - X) / p.beta_Pa + X * r / (n * P));
+  return BulkModulusOf(AirRatioAt(P_Pa, p), p);
+}
+
+double BulkModulusNear_Pa(double P_Pa, const AirRatio& anchor, const CylinderParams& p) {
+  if (p.air_fraction <= 0.0) return p.beta_Pa;
+  return BulkModulusOf(AirRatioNear(P_Pa, anchor, p), p);
 }
 
 double PistonVolume_m3(double x_p_m, const CylinderParams& p) {
@@ -48,10 +76,25 @@ struct FluidPower {
   double source_W = 0, valve_loss_W = 0, leakage_loss_W = 0, relief_loss_W = 0, makeup_loss_W = 0,
          compression_W = 0, piston_W = 0;
 };
+// Both chambers' air ratios at a substep's start: the anchors of its RK4 stages' β_e.
+struct ChamberAirRatios {
+  AirRatio i, o;
+};
 FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, double command,
                                const CylinderParams& p, FluidFlows* flows_out,
                                bool with_pressure_valves, Slopes slopes = Slopes::kSkip,
-                               FluidPower* power_out = nullptr);
+                               FluidPower* power_out = nullptr,
+                               const ChamberAirRatios* air = nullptr);
+// β_e at P, from the anchor's series when there is one, else by `pow`.
+double BulkModulus_Pa(double P_Pa, const AirRatio* anchor, const CylinderParams& p) {
+  return anchor ? BulkModulusNear_Pa(P_Pa, *anchor, p) : EffectiveBulkModulus_Pa(P_Pa, p);
+}
+ChamberAirRatios AirRatiosAt(const FluidState& s, const CylinderParams& p) {
+  if (p.air_fraction <= 0.0) return {};
+  return {AirRatioAt(s.P_i_Pa, p), AirRatioAt(s.P_o_Pa, p)};
+}
+int ChooseSubstepsImpl(double x_p, const FluidState& s, double command, double dt_s,
+                       const CylinderParams& p, double v_p, const ChamberAirRatios* air);
 }  // namespace
 
 double EffectiveSpool(const FluidState& s, double command, const CylinderParams& p) {
@@ -82,7 +125,8 @@ FluidPower PowerOf(double x_v, double v_p, const FluidState& s, const FluidFlows
 
 FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, double command,
                                const CylinderParams& p, FluidFlows* flows_out,
-                               bool with_pressure_valves, Slopes slopes, FluidPower* power_out) {
+                               bool with_pressure_valves, Slopes slopes, FluidPower* power_out,
+                               const ChamberAirRatios* air) {
   FluidFlows f{};
   const double x_v = p.ports_blocked ? 0.0 : EffectiveSpool(s, command, p);
   f.valve = slopes == Slopes::kCompute ? ComputeValveFlows(x_v, s.P_i_Pa, s.P_o_Pa, p.valve)
@@ -104,8 +148,8 @@ FluidState FluidDerivativeImpl(double x_p, double v_p, const FluidState& s, doub
   const double V_o = Guarded(RodVolume_m3(x_p, p), p.V_o_dead_m3);
   FluidState d{};
   // Ṗ_i = β/V_i (Q_i − A_i ẋ_p − C_ip (P_i − P_o) − Q_relief,i + Q_anticav,i)
-  const double beta_i = EffectiveBulkModulus_Pa(s.P_i_Pa, p);
-  const double beta_o = EffectiveBulkModulus_Pa(s.P_o_Pa, p);
+  const double beta_i = BulkModulus_Pa(s.P_i_Pa, air ? &air->i : nullptr, p);
+  const double beta_o = BulkModulus_Pa(s.P_o_Pa, air ? &air->o : nullptr, p);
   d.P_i_Pa = beta_i / V_i *
              (f.valve.Q_i_m3_per_s - p.A_i_m2 * v_p - f.Q_leak_m3_per_s - f.Q_relief_i_m3_per_s +
               f.Q_anticav_i_m3_per_s);
@@ -141,18 +185,26 @@ FluidState FluidDerivative(double x_p, double v_p, const FluidState& s, double c
 
 int ChooseSubsteps(double x_p, const FluidState& s, double command, double dt_s,
                    const CylinderParams& p, double v_p) {
+  return ChooseSubstepsImpl(x_p, s, command, dt_s, p, v_p, nullptr);
+}
+
+namespace {
+
+int ChooseSubstepsImpl(double x_p, const FluidState& s, double command, double dt_s,
+                       const CylinderParams& p, double v_p, const ChamberAirRatios* air) {
   // One evaluation gives both the valve's slopes (for λ) and the pressure rate with the piston
   // moving (for the pressure-change rule below); the slopes do not depend on ẋ_p.
   FluidFlows f{};
-  const FluidState rate = FluidDerivativeImpl(x_p, v_p, s, command, p, &f, false, Slopes::kCompute);
+  const FluidState rate =
+      FluidDerivativeImpl(x_p, v_p, s, command, p, &f, false, Slopes::kCompute, nullptr, air);
   const double V_i = Guarded(PistonVolume_m3(x_p, p), p.V_i_dead_m3);
   const double V_o = Guarded(RodVolume_m3(x_p, p), p.V_o_dead_m3);
   double conductance_i = std::abs(f.valve.dQi_dPi) + p.C_ip_m3_per_s_Pa;
   double conductance_o = std::abs(f.valve.dQo_dPo) + p.C_ip_m3_per_s_Pa;
   // Relief and anti-cavitation valves are integrated implicitly (ImplicitPressureStep), so
   // their stiff gains do not limit the substep.
-  const double beta_i = EffectiveBulkModulus_Pa(s.P_i_Pa, p);
-  const double beta_o = EffectiveBulkModulus_Pa(s.P_o_Pa, p);
+  const double beta_i = BulkModulus_Pa(s.P_i_Pa, air ? &air->i : nullptr, p);
+  const double beta_o = BulkModulus_Pa(s.P_o_Pa, air ? &air->o : nullptr, p);
   double lambda = std::max(beta_i / V_i * conductance_i, beta_o / V_o * conductance_o);
   if (p.spool == SpoolDynamics::kFirstOrder)
     lambda = std::max(lambda, 1.0 / p.spool_time_constant_s);
@@ -173,6 +225,8 @@ int ChooseSubsteps(double x_p, const FluidState& s, double command, double dt_s,
   if (std::isnan(n)) return 1;
   return static_cast<int>(std::clamp(n, 1.0, static_cast<double>(p.max_substeps)));
 }
+
+}  // namespace
 
 namespace {
 
@@ -280,7 +334,9 @@ FluidPower Rk4Power(const FluidPower (&w)[4]) {
 
 int AdvanceFluid(FluidState* s, double x_start, double v_p, double command, double dt_s,
                  const CylinderParams& p, PressureExtremes* extremes, FluidEnergy* energy) {
-  const int n = ChooseSubsteps(x_start + 0.5 * dt_s * v_p, *s, command, dt_s, p, v_p);
+  // β_e at each substep's start by `pow`, at its RK4 stages from that anchor (AirRatioNear).
+  ChamberAirRatios air = AirRatiosAt(*s, p);
+  const int n = ChooseSubstepsImpl(x_start + 0.5 * dt_s * v_p, *s, command, dt_s, p, v_p, &air);
   const double h = dt_s / n;
   PressureExtremes range{std::min(s->P_i_Pa, s->P_o_Pa), std::max(s->P_i_Pa, s->P_o_Pa)};
   for (int k = 0; k < n; ++k) {
@@ -291,13 +347,15 @@ int AdvanceFluid(FluidState* s, double x_start, double v_p, double command, doub
     FluidPower* const wp[4] = {energy ? &w[0] : nullptr, energy ? &w[1] : nullptr,
                                energy ? &w[2] : nullptr, energy ? &w[3] : nullptr};
     const Slopes skip = Slopes::kSkip;
-    const FluidState k1 = FluidDerivativeImpl(x0, v_p, *s, command, p, nullptr, false, skip, wp[0]);
+    if (k > 0) air = AirRatiosAt(*s, p);
+    const FluidState k1 =
+        FluidDerivativeImpl(x0, v_p, *s, command, p, nullptr, false, skip, wp[0], &air);
     const FluidState k2 = FluidDerivativeImpl(xm, v_p, Axpy(*s, 0.5 * h, k1), command, p, nullptr,
-                                              false, skip, wp[1]);
+                                              false, skip, wp[1], &air);
     const FluidState k3 = FluidDerivativeImpl(xm, v_p, Axpy(*s, 0.5 * h, k2), command, p, nullptr,
-                                              false, skip, wp[2]);
-    const FluidState k4 =
-        FluidDerivativeImpl(x1, v_p, Axpy(*s, h, k3), command, p, nullptr, false, skip, wp[3]);
+                                              false, skip, wp[2], &air);
+    const FluidState k4 = FluidDerivativeImpl(x1, v_p, Axpy(*s, h, k3), command, p, nullptr, false,
+                                              skip, wp[3], &air);
     s->P_i_Pa += h / 6.0 * (k1.P_i_Pa + 2.0 * k2.P_i_Pa + 2.0 * k3.P_i_Pa + k4.P_i_Pa);
     s->P_o_Pa += h / 6.0 * (k1.P_o_Pa + 2.0 * k2.P_o_Pa + 2.0 * k3.P_o_Pa + k4.P_o_Pa);
     s->x_v += h / 6.0 * (k1.x_v + 2.0 * k2.x_v + 2.0 * k3.x_v + k4.x_v);

@@ -63,6 +63,20 @@ struct FluidFlows {
 // X the air fraction at P_atm; β_e = β_oil for X = 0, and β_e → n·P as P → 0.
 double EffectiveBulkModulus_Pa(double P_Pa, const CylinderParams& p);
 
+// The same β_e at P_Pa from r at a nearby anchor pressure (both floored at the vapour pressure):
+// r(P) = r(P_a)·(1 + δ)^(−1/n), δ = P/P_a − 1, by its binomial series through δ⁸ while
+// |δ| ≤ kAirSeriesMaxRelChange, else by `pow` (docs/performance.md "The bulk modulus"). For
+// 1 ≤ n ≤ 2 every binomial coefficient is at most 1 in magnitude, so the truncation is below
+// |δ|⁹/(1 − |δ|) ≤ 5.6e-17 of r; δ = 0 returns r(P_a) exactly.
+struct AirRatio {
+  double P_Pa = 0;  // the floored pressure r is for
+  double r = 1;     // (P_atm/P)^(1/n)
+};
+constexpr double kAirSeriesMaxRelChange = 1.0 / 64;
+AirRatio AirRatioAt(double P_Pa, const CylinderParams& p);
+AirRatio AirRatioNear(double P_Pa, const AirRatio& anchor, const CylinderParams& p);
+double BulkModulusNear_Pa(double P_Pa, const AirRatio& anchor, const CylinderParams& p);
+
 // The extremes of both chamber pressures over every substep of one AdvanceFluid call.
 struct PressureExtremes {
   double min_Pa, max_Pa;

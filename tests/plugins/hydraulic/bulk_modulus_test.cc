@@ -60,5 +60,39 @@ TEST(BulkModulus, MonotonicInPressure) {
   }
 }
 
+TEST(BulkModulus, TheStageSeriesMatchesPowToRounding) {
+  // The RK4 stages take r from the substep start's by the binomial series (AirRatioNear): its
+  // truncation is below 5.6e-17 of r, Horner's rounding a few ulp. Against `pow` over the whole
+  // series range of δ, both exponent bounds and four decades of pressure: 4e-16 of r, and β_e
+  // (which r enters weighted by X < 1) to the same bound. δ = 0 is the anchor's r exactly.
+  for (double n : {1.0, 1.4, 2.0}) {
+    CylinderParams p = Oil(0.01);
+    p.air_polytropic_n = n;
+    for (double P0 : {5e3, 1e5, 2.3e6, 3e7}) {
+      const AirRatio anchor = AirRatioAt(P0, p);
+      EXPECT_EQ(AirRatioNear(P0, anchor, p).r, anchor.r);
+      EXPECT_EQ(BulkModulusNear_Pa(P0, anchor, p), EffectiveBulkModulus_Pa(P0, p));
+      for (double delta = -kAirSeriesMaxRelChange; delta <= kAirSeriesMaxRelChange;
+           delta += kAirSeriesMaxRelChange / 50) {
+        const double P = P0 * (1 + delta);
+        const double exact = AirRatioAt(P, p).r;
+        EXPECT_NEAR(AirRatioNear(P, anchor, p).r / exact, 1.0, 4e-16)
+            << n << " " << P0 << " " << delta;
+        EXPECT_NEAR(BulkModulusNear_Pa(P, anchor, p) / EffectiveBulkModulus_Pa(P, p), 1.0, 4e-16)
+            << n << " " << P0 << " " << delta;
+      }
+    }
+  }
+}
+
+TEST(BulkModulus, BeyondTheSeriesRangeItIsPow) {
+  // A stage that moved a pressure by more than 1/64 (or to the vapour floor) takes `pow`: the
+  // same bits as the direct evaluation.
+  const CylinderParams p = Oil(0.005);
+  const AirRatio anchor = AirRatioAt(1e6, p);
+  for (double P : {1.02e6, 0.97e6, 1e3, 5e7})
+    EXPECT_EQ(BulkModulusNear_Pa(P, anchor, p), EffectiveBulkModulus_Pa(P, p)) << P;
+}
+
 }  // namespace
 }  // namespace ahcsim::hydraulic

@@ -56,6 +56,24 @@ void BM_VesselMotion_Stepper(benchmark::State& state) {
 }
 BENCHMARK(BM_VesselMotion_Stepper);
 
+// The co-simulation's stepper: the series on Hermite blocks (ChooseBlockSteps: 9 steps here).
+void BM_VesselMotion_Blocks(benchmark::State& state) {
+  const VesselMotion& motion = *CraneConfig().crane->vessel_motion;
+  const VesselMotionStepper stepper(motion, kDt, PhasorSeries::kDefaultResyncSteps,
+                                    VesselMotionStepper::ChooseBlockSteps(motion, kDt));
+  std::vector<double> cache(static_cast<std::size_t>(stepper.state_size()), 0.0);
+  std::int64_t k = 0;
+  VesselPose pose;
+  double next_velocity[kNumDof];
+  for (auto _ : state) {
+    stepper.Step(k++, cache, &pose, next_velocity);
+    benchmark::DoNotOptimize(pose);
+    benchmark::DoNotOptimize(next_velocity);
+  }
+  state.counters["block_steps"] = stepper.block_steps();
+}
+BENCHMARK(BM_VesselMotion_Blocks);
+
 void BM_PayloadWaves_Direct(benchmark::State& state) {
   const WaveField& waves = *CraneConfig().crane->coupling.waves;
   std::int64_t k = 0;

@@ -83,6 +83,8 @@ const ModelCase kModels[] = {
     {"1dof", "scenarios/paper_sine_dob_ancc.toml", {}},
     {"crane_massless", "scenarios/crane_sea_state4.toml", {}},
     {"crane_lumped20", "scenarios/crane_sea_state4.toml", {"line.segments=20"}},
+    // The fixed yardstick: the rigid crane with the massless line at 1 ms.
+    {"crane_rigid", "scenarios/crane_sea_state4.toml", {"crane.structure=rigid"}},
 };
 
 std::string SourcePath(const std::string& relative) {
@@ -104,7 +106,10 @@ class StageRunner {
                       config.crane->crane_joints.end());
       vessel_ = std::make_unique<PrescribedVessel>(m_, joints);
       coupling_ = std::make_unique<PayloadCoupling>(m_, config.crane->coupling);
-      stepper_ = std::make_unique<VesselMotionStepper>(*config.crane->vessel_motion, dt());
+      const VesselMotion& motion = *config.crane->vessel_motion;
+      stepper_ = std::make_unique<VesselMotionStepper>(
+          motion, dt(), PhasorSeries::kDefaultResyncSteps,
+          VesselMotionStepper::ChooseBlockSteps(motion, dt()));
       stepper_state_.assign(static_cast<std::size_t>(stepper_->state_size()), 0.0);
     } else {
       vessel_ = std::make_unique<PrescribedVessel>(m_, std::vector{config.vessel_joint});
@@ -273,7 +278,7 @@ void BM_StepCost(benchmark::State& state) {
 }
 
 BENCHMARK(BM_StepCost)
-    ->DenseRange(0, 2)
+    ->DenseRange(0, 3)
     ->ArgName("model")
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)

@@ -200,8 +200,11 @@ void Simulation::SetUpVesselMotion() {
                         config_.crane->crane_joints.end());
     vessel_ = std::make_unique<PrescribedVessel>(model_, prescribed);
     coupling_ = std::make_unique<PayloadCoupling>(model_, config_.crane->coupling);
-    vessel_stepper_ =
-        std::make_unique<VesselMotionStepper>(*config_.crane->vessel_motion, config_.timestep_s);
+    // The slow vessel motion by Hermite blocks of N steps (docs/performance.md).
+    const VesselMotion& motion = *config_.crane->vessel_motion;
+    vessel_stepper_ = std::make_unique<VesselMotionStepper>(
+        motion, config_.timestep_s, PhasorSeries::kDefaultResyncSteps,
+        VesselMotionStepper::ChooseBlockSteps(motion, config_.timestep_s));
     tip_site_ = mj_name2id(model_, mjOBJ_SITE, config_.crane->tip_site.c_str());
     mru_site_ = mj_name2id(model_, mjOBJ_SITE, config_.crane->mru_site.c_str());
     if (tip_site_ < 0 || mru_site_ < 0)

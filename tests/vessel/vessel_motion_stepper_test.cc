@@ -136,10 +136,88 @@ TEST(VesselMotionStepper, DriftWithoutResyncOverThreeHoursIsBelow1e8) {
   EXPECT_LT(e.a, 1e-8);
 }
 
+// The co-simulation's blocks: the sea state 4 spectrum reaches ω_max = 4 ω_p ≈ 2.2 rad/s, so
+// ChooseBlockSteps gives N = 9 at 1 ms (ω_max·N·dt = 0.020) and 4 at the long storm's 2 ms.
+TEST(VesselMotionStepper, ChoosesBlocksFromTheHighestFrequency) {
+  const VesselMotion motion = SeaState4();
+  EXPECT_EQ(VesselMotionStepper::ChooseBlockSteps(motion, kDt), 9);
+  EXPECT_EQ(VesselMotionStepper::ChooseBlockSteps(motion, 2 * kDt), 4);
+  EXPECT_EQ(VesselMotionStepper::ChooseBlockSteps(motion, 0.25 * kDt), 16);
+  EXPECT_EQ(VesselMotionStepper::ChooseBlockSteps(motion, 0.1), 1);
+}
+
+// Quintic Hermite on blocks of H = N·dt: for one harmonic of amplitude A the interpolation
+// error is at most A (ωH)⁶/46080 in position, and its derivatives lose one power of ωH each
+// (velocity ≲ A ω (ωH)⁵/1000, acceleration ≲ A ω² (ωH)⁴/100 for the bound's constants). At
+// ωH ≤ 0.02: 1.4e-15, 3e-12 and 2e-9 of the amplitude scales, plus the 1e-12 of the series.
+// So position and velocity stay at the exact stepper's 1e-12; the acceleration (which feeds
+// the computed torque's target only through (v(t+dt) − v(t))/dt, itself an O(dt) = 1e-3
+// approximation of it, and the MRU signals) within 1e-8.
+TEST(VesselMotionStepper, BlocksMatchDirectEvaluationEveryStep) {
+  const VesselMotion motion = SeaState4();
+  const int n = VesselMotionStepper::ChooseBlockSteps(motion, kDt);
+  const VesselMotionStepper stepper(motion, kDt, PhasorSeries::kDefaultResyncSteps, n);
+  std::vector<double> state(static_cast<std::size_t>(stepper.state_size()), 0.0);
+  const Errors e = Compare(motion, stepper, state, 0, 5000);
+  std::printf("blocks of %d: x %.2g, v %.2g, a %.2g, v(t+dt) %.2g\n", n, e.x, e.v, e.a, e.v_next);
+  EXPECT_LT(e.x, 1e-12);
+  EXPECT_LT(e.v, 1e-12);
+  EXPECT_LT(e.a, 1e-8);
+  EXPECT_LT(e.v_next, 1e-12);
+  // The converge tool's dt/4 level: 16 steps of 0.25 ms (4 ms blocks), the same bound.
+  const VesselMotionStepper long_blocks(motion, kDt / 4, PhasorSeries::kDefaultResyncSteps, 16);
+  std::vector<double> long_state(static_cast<std::size_t>(long_blocks.state_size()), 0.0);
+  double worst_a = 0;
+  const auto s2 = Scale(motion, 2);
+  for (std::int64_t k = 0; k < 2000; ++k) {
+    VesselPose pose;
+    double v[kNumDof];
+    long_blocks.Step(k, long_state, &pose, v);
+    const VesselPose ref = motion.At(static_cast<double>(k) * kDt / 4);
+    for (int j = 0; j < kNumDof; ++j)
+      worst_a = std::max(worst_a, std::abs(pose.acceleration[j] - ref.acceleration[j]) / s2[j]);
+  }
+  EXPECT_LT(worst_a, 1e-8);
+}
+
+// With blocks the pose at step k still depends on k alone: a stepper started cold at the first
+// step of a resync block gives the same bits as one that stepped there, a copy continues.
+TEST(VesselMotionStepper, BlocksDeterministicAtResyncBlocksAndFromCopies) {
+  const VesselMotion motion = SeaState4(64);
+  const int n = 8, resync = 96;  // resync every 12 blocks = 96 steps
+  const VesselMotionStepper stepper(motion, kDt, resync, n);
+  std::vector<double> running(static_cast<std::size_t>(stepper.state_size()), 0.0);
+  VesselPose pose, cold_pose;
+  double v[kNumDof], cold_v[kNumDof];
+  for (std::int64_t k = 0; k < 288; ++k) stepper.Step(k, running, &pose, v);
+  std::vector<double> copy = running;
+  std::vector<double> cold(running.size(), 0.0);
+  for (std::int64_t k = 288; k < 300; ++k) {
+    stepper.Step(k, running, &pose, v);
+    stepper.Step(k, cold, &cold_pose, cold_v);
+    for (int j = 0; j < kNumDof; ++j) {
+      EXPECT_EQ(pose.velocity[j], cold_pose.velocity[j]) << k;
+      EXPECT_EQ(pose.acceleration[j], cold_pose.acceleration[j]) << k;
+      EXPECT_EQ(v[j], cold_v[j]) << k;
+    }
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(pose.position_m[j], cold_pose.position_m[j]) << k;
+      EXPECT_EQ(pose.euler_rad[j], cold_pose.euler_rad[j]) << k;
+    }
+  }
+  VesselPose from_copy;
+  double v_copy[kNumDof];
+  for (std::int64_t k = 288; k < 300; ++k) stepper.Step(k, copy, &from_copy, v_copy);
+  for (int j = 0; j < kNumDof; ++j) EXPECT_EQ(v[j], v_copy[j]);
+  EXPECT_EQ(copy, running);
+}
+
 TEST(VesselMotionStepper, RefusesBadArguments) {
   const VesselMotion motion = SeaState4(8);
   EXPECT_THROW(VesselMotionStepper(motion, 0.0), std::invalid_argument);
   EXPECT_THROW(VesselMotionStepper(motion, kDt, 0), std::invalid_argument);
+  EXPECT_THROW(VesselMotionStepper(motion, kDt, 1000, 0), std::invalid_argument);
+  EXPECT_THROW(VesselMotionStepper(motion, kDt, 1000, 17), std::invalid_argument);
   const VesselMotionStepper stepper(motion, kDt);
   std::vector<double> wrong(3, 0.0);
   VesselPose pose;

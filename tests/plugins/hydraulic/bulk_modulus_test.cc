@@ -63,8 +63,9 @@ TEST(BulkModulus, MonotonicInPressure) {
 TEST(BulkModulus, TheStageSeriesMatchesPowToRounding) {
   // The RK4 stages take r from the substep start's by the binomial series (AirRatioNear): its
   // truncation is below 5.6e-17 of r, Horner's rounding a few ulp. Against `pow` over the whole
-  // series range of δ, both exponent bounds and four decades of pressure: 4e-16 of r, and β_e
-  // (which r enters weighted by X < 1) to the same bound. δ = 0 is the anchor's r exactly.
+  // series range of δ, both exponent bounds and four decades of pressure: 1e-15 of r (4.5 ulp;
+  // measured up to 2.5 ulp, `pow` itself and the ratio round too), and β_e (which r enters
+  // weighted by X < 1) to the same bound. δ = 0 is the anchor's r exactly.
   for (double n : {1.0, 1.4, 2.0}) {
     CylinderParams p = Oil(0.01);
     p.air_polytropic_n = n;
@@ -76,9 +77,9 @@ TEST(BulkModulus, TheStageSeriesMatchesPowToRounding) {
            delta += kAirSeriesMaxRelChange / 50) {
         const double P = P0 * (1 + delta);
         const double exact = AirRatioAt(P, p).r;
-        EXPECT_NEAR(AirRatioNear(P, anchor, p).r / exact, 1.0, 4e-16)
+        EXPECT_NEAR(AirRatioNear(P, anchor, p).r / exact, 1.0, 1e-15)
             << n << " " << P0 << " " << delta;
-        EXPECT_NEAR(BulkModulusNear_Pa(P, anchor, p) / EffectiveBulkModulus_Pa(P, p), 1.0, 4e-16)
+        EXPECT_NEAR(BulkModulusNear_Pa(P, anchor, p) / EffectiveBulkModulus_Pa(P, p), 1.0, 1e-15)
             << n << " " << P0 << " " << delta;
       }
     }

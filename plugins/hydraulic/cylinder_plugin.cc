@@ -70,6 +70,8 @@ class CylinderInstance final : public PluginInstance {
   }
   bool Energy(const mjModel* m, const mjData* d, std::span<const mjtNum> state,
               EnergyLedger* out) const override;
+  bool HoldStatically(const mjModel* m, const mjData* d, std::span<mjtNum> state,
+                      double external_N) const override;
 
  private:
   AxialForces Forces(const mjModel* m, const mjData* d, std::span<const mjtNum> state) const;
@@ -243,6 +245,38 @@ void CylinderInstance::Reset(const mjModel*, mjData* d, std::span<mjtNum> s) con
   s[kStateMaxP] = std::max(s[kStatePi], s[kStatePo]);
   for (int i = kStateSourceJ; i <= kStateEndStopStoredJ; ++i) s[i] = 0.0;
   s[kStatePrevStrokeRate] = StrokeRate(d);
+}
+
+// (the other generalised forces on the joint at t = 0) => P_i, P_o whose hydraulic force holds the
+// rod in balance with them and with this instance's own gas, friction and stop forces ((S2) of
+// docs/crane.md "Equilibrium start"): P_o keeps its benchmark value f·P_s and P_i = (F_h +
+// A_o·P_o)/A_i; a P_i outside [P_t, P_s] is held at that bound and P_o solved instead.
+bool CylinderInstance::HoldStatically(const mjModel* m, const mjData* d, std::span<mjtNum> s,
+                                      double external_N) const {
+  AxialForces own = Forces(m, d, s);
+  own.hydraulic_N = 0.0;
+  const double F_h = -(external_N + own.total());
+  const double P_lo = cyl_.valve.P_t_Pa, P_hi = cyl_.valve.P_s_Pa;
+  double P_o = initial_P_o_fraction_ * P_hi;
+  double P_i = (F_h + cyl_.A_o_m2 * P_o) / cyl_.A_i_m2;
+  if (P_i > P_hi || P_i < P_lo) {
+    P_i = std::clamp(P_i, P_lo, P_hi);
+    P_o = (cyl_.A_i_m2 * P_i - F_h) / cyl_.A_o_m2;
+  }
+  if (P_o > P_hi || P_o < P_lo)
+    throw PluginConfigError(
+        name_, "initial_P_o_fraction",
+        "the cylinder cannot hold the load at t = 0: it needs a hydraulic force of " +
+            FormatNumber(F_h) + " N (valid: within [-A_o, A_i]*(P_s - P_t) = [" +
+            FormatNumber(-cyl_.A_o_m2 * (P_hi - P_lo)) + ", " +
+            FormatNumber(cyl_.A_i_m2 * (P_hi - P_lo)) +
+            "] N; change the gas precharge, "
+            "the payload or plant.initial_stroke_m)");
+  s[kStatePi] = P_i;
+  s[kStatePo] = P_o;
+  s[kStateMinP] = std::min(P_i, P_o);
+  s[kStateMaxP] = std::max(P_i, P_o);
+  return true;
 }
 
 AxialForces CylinderInstance::Forces(const mjModel* m, const mjData* d,

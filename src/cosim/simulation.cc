@@ -346,6 +346,7 @@ void Simulation::Reset(mjData* d) const {
   if (coupling_) {
     if (!flexible_joints_.empty()) DeflectBoomStatically(d);
     mj_kinematics(model_, d);
+    StartRodEndAtRest(d);
     coupling_->Reset(model_, d, CouplingState(d));
     d->userdata[line_tension_adr_] = coupling_->StaticTension_N(model_, d);
   } else {
@@ -355,6 +356,7 @@ void Simulation::Reset(mjData* d) const {
   // After the joints are set: an instance's state may start from them (the cylinder's energy
   // account from the initial stroke rate).
   for (const auto& p : plugins_) p.impl->Reset(model_, d, p.State(d));
+  if (coupling_) HoldRodStatically(d);
   mj_forward(model_, d);
   sensors_->Reset(MruTruthWithPlant(d, vessel),
                   {d->userdata + sensor_adr_, static_cast<std::size_t>(sensors_->state_size())});
@@ -466,6 +468,40 @@ void Simulation::DeflectBoomStatically(mjData* d) const {
     }
   }
   mju_copy(d->qvel, qvel.data(), nv);
+}
+
+void Simulation::StartRodEndAtRest(mjData* d) const {
+  // (S1) of docs/crane.md "Equilibrium start": the compensator starts compensating, ẋ_p(0) =
+  // −v_z/J_z,p, so the rod end, the line and the payload are at rest in the world (the 1-DOF start
+  // ẋ_p(0) = ẋ_h(0) on the crane). v_z: the rod end's vertical speed with the stroke still, J_z,p
+  // its vertical Jacobian column of the stroke.
+  const int nv = model_->nv, dof = model_->jnt_dofadr[cylinder_joint_];
+  const int rod_site = mj_name2id(model_, mjOBJ_SITE, config_.crane->coupling.rod_site.c_str());
+  std::vector<mjtNum> jacp(3 * nv);
+  d->qvel[dof] = 0.0;
+  mj_kinematics(model_, d);
+  mj_comPos(model_, d);
+  mj_jacSite(model_, d, jacp.data(), nullptr, rod_site);
+  const mjtNum* jz = jacp.data() + 2 * nv;
+  if (!(std::abs(jz[dof]) > 0.0)) return;  // a stroke that cannot move the rod end vertically
+  d->qvel[dof] = -mju_dot(jz, d->qvel, nv) / jz[dof];
+}
+
+void Simulation::HoldRodStatically(mjData* d) const {
+  // (S2) of docs/crane.md "Equilibrium start": the cylinder's pressures balance, on the stroke's
+  // DOF, the gravity and velocity forces b (qfrc_bias of the start), the payload's static line
+  // tension T pulling the rod end down, and its own gas, friction and stop forces.
+  const int nv = model_->nv, dof = model_->jnt_dofadr[cylinder_joint_];
+  const int rod_site = mj_name2id(model_, mjOBJ_SITE, config_.crane->coupling.rod_site.c_str());
+  std::vector<mjtNum> jacp(3 * nv), bias(nv);
+  mj_kinematics(model_, d);
+  mj_comPos(model_, d);
+  mj_comVel(model_, d);
+  mj_rne(model_, d, 0, bias.data());
+  mj_jacSite(model_, d, jacp.data(), nullptr, rod_site);
+  const double tension_N = coupling_->StaticTension_N(model_, d);
+  const double external_N = -bias[dof] - tension_N * jacp[2 * nv + dof];
+  cylinder().impl->HoldStatically(model_, d, cylinder().State(d), external_N);
 }
 
 std::string Simulation::CraneJointTimestepProblem(mjData* d) const {

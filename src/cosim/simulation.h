@@ -185,6 +185,10 @@ class Simulation {
   // Flexible crane: puts the boom's hinges at their static deflection under gravity and the
   // payload's static line tension (after the vessel and stroke are set).
   void DeflectBoomStatically(mjData* d) const;
+  // The crane's equilibrium start (docs/crane.md "Equilibrium start"): the rod end at rest in the
+  // world, and the cylinder's pressures holding the rod against its load.
+  void StartRodEndAtRest(mjData* d) const;
+  void HoldRodStatically(mjData* d) const;
   // "" or why a crane joint's spring is too stiff for its effective inertia at dt.
   std::string CraneJointTimestepProblem(mjData* d) const;
 

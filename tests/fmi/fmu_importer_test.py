@@ -347,13 +347,25 @@ def check_setpoint_payout_mode(lib, md):
         return rows
 
     base = trajectory("base")
-    # Set-point from t = 0: the payload rises by the offset once the controller has tracked it
-    # (measured 0.1004 m at 6 s on 2026-12-22; the payload's bounce on the line decays slowly).
+    # Set-point from t = 0: the payload rises by the offset once the controller has tracked it.
+    # From the still start (docs/crane.md "Equilibrium start") the step rings: the rise
+    # overshoots to 0.12 m at 1.7 s and swings about the offset with a 2.3 s period, ±11 mm at
+    # 6 s, so one instant is no measure of the offset. The mean over the second half of the
+    # run is (measured 0.1014 m, 2026-12-22), and the swing must decay: its peak-to-peak over
+    # the last quarter is below that over the second quarter (measured 23 against 42 mm).
     offset = 0.1
-    rise = trajectory("setpoint", reals={vr("heave_setpoint"): offset})[-1][0] - base[-1][0]
-    print(f"heave_setpoint {offset} m: payload rise at {LONG_S} s = {rise:.5f} m")
-    check(abs(rise - offset) < SHIFT_TOL * offset,
-          f"set-point {offset} m raises the payload by it: {rise:.5f} m")
+    sp = trajectory("setpoint", reals={vr("heave_setpoint"): offset})
+    rise = [a[0] - b[0] for a, b in zip(sp, base)]
+    q = len(rise) // 4
+    mean_rise = sum(rise[2 * q:]) / len(rise[2 * q:])
+    swing = lambda part: max(part) - min(part)
+    print(f"heave_setpoint {offset} m: payload rise over {LONG_S / 2}-{LONG_S} s = "
+          f"{mean_rise:.5f} m (at {LONG_S} s {rise[-1]:.5f} m), swing "
+          f"{swing(rise[q:2 * q]):.4f} -> {swing(rise[3 * q:]):.4f} m")
+    check(abs(mean_rise - offset) < SHIFT_TOL * offset,
+          f"set-point {offset} m raises the payload by it: {mean_rise:.5f} m")
+    check(swing(rise[3 * q:]) < swing(rise[q:2 * q]),
+          f"the set-point's swing decays: {swing(rise[q:2 * q]):.4f} -> {swing(rise[3 * q:]):.4f} m")
     # Payout: the line's unstretched length grows by v·t to rounding; the payload sinks by about
     # as much (measured 1.2013 m for 1.2 m; the rest is the line's stretch oscillation).
     speed = 0.2

@@ -263,15 +263,9 @@ bool CylinderInstance::HoldStatically(const mjModel* m, const mjData* d, std::sp
     P_i = std::clamp(P_i, P_lo, P_hi);
     P_o = (cyl_.A_i_m2 * P_i - F_h) / cyl_.A_o_m2;
   }
-  if (P_o > P_hi || P_o < P_lo)
-    throw PluginConfigError(
-        name_, "initial_P_o_fraction",
-        "the cylinder cannot hold the load at t = 0: it needs a hydraulic force of " +
-            FormatNumber(F_h) + " N (valid: within [-A_o, A_i]*(P_s - P_t) = [" +
-            FormatNumber(-cyl_.A_o_m2 * (P_hi - P_lo)) + ", " +
-            FormatNumber(cyl_.A_i_m2 * (P_hi - P_lo)) +
-            "] N; change the gas precharge, "
-            "the payload or plant.initial_stroke_m)");
+  // A load past the cylinder's range (e.g. the gas support off) is held as far as it can be:
+  // both pressures at their bounds, the rest left to accelerate the rod as before.
+  P_o = std::clamp(P_o, P_lo, P_hi);
   s[kStatePi] = P_i;
   s[kStatePo] = P_o;
   s[kStateMinP] = std::min(P_i, P_o);

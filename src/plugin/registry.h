@@ -119,8 +119,8 @@ class PluginInstance {
   }
   // (data at t = 0, state after Reset, the other forces on the instance's DOF) => the state that
   // holds that DOF in static balance at t = 0 (docs/crane.md "Equilibrium start"): its own forces
-  // then cancel `external_N`. False when the instance has no such state; throws ConfigError when no
-  // state within its limits can hold the load. Not part of upstream's mjpPlugin.
+  // then cancel `external_N`, or come as close as its limits allow. False when the instance has no
+  // such state. Not part of upstream's mjpPlugin.
   virtual bool HoldStatically(const mjModel* /*m*/, const mjData* /*d*/,
                               std::span<mjtNum> /*state*/, double /*external_N*/) const {
     return false;

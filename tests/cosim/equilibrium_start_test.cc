@@ -7,7 +7,6 @@
 #include <string>
 
 #include "app/build.h"
-#include "io/errors.h"
 
 namespace {
 
@@ -115,20 +114,20 @@ TEST(EquilibriumStart, NothingLurchesInTheFirstStepsUnderDobAncc) {
   EXPECT_LT(rigid.worst_tension_change, 0.08);
 }
 
-TEST(EquilibriumStart, ALoadTheCylinderCannotHoldIsAConfigError) {
+TEST(EquilibriumStart, ALoadPastTheCylindersRangeIsHeldAsFarAsItCanBe) {
   // Without the gas (precharge 0) the hydraulics would have to carry the rod and the submerged
-  // payload, 446 kN, past the cylinder's range A_i·(P_s − P_t) (234 kN at the defaults): no
-  // pressure pair holds it, so the start is refused (exit 2), naming the plugin key.
+  // payload, 446 kN, past the force range the cylinder can pull up with, A_o·(P_s − P_t) =
+  // 117.6 kN: the start then holds what it can, the rod chamber at supply and the piston
+  // chamber at tank (to round-off), and the rest accelerates the rod as it did before.
   const auto registry = ahcsim::MakeDefaultRegistry();
-  try {
-    const auto sim = CraneSine(registry, {"plant.gas_precharge_Pa=0"});
-    mjData* d = sim->MakeData();
-    mj_deleteData(d);
-    FAIL() << "expected a ConfigError";
-  } catch (const ahcsim::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot hold the load"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("initial_P_o_fraction"), std::string::npos) << e.what();
-  }
+  const auto sim = CraneSine(registry, {"plant.gas_precharge_Pa=0"});
+  mjData* d = sim->MakeData();
+  ahcsim::StepRecord r;
+  sim->Step(d, &r);
+  const double P_s = 21e6, P_t = 0.0;  // the crane model's supply and tank pressures
+  EXPECT_NEAR(r.plugin_signals[sim->signal_index("P_o_Pa")], P_s, 1.0);
+  EXPECT_NEAR(r.plugin_signals[sim->signal_index("P_i_Pa")], P_t, 1.0);
+  mj_deleteData(d);
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
-#include <tuple>
 
 #include "io/errors.h"
 #include "vessel/rao_format_util.h"
@@ -58,6 +57,117 @@ double OmegaOf(double per, const WamitCoefficientOptions& o) {
 std::size_t IndexOf(const std::vector<double>& sorted, double v) {
   return static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), v) -
                                   sorted.begin());
+}
+
+// The .1 file: per frequency, A and B; PER = 0 and PER = −1 carry the ω → 0 and ω → ∞ limits
+// of A. Fills c's frequencies (ascending), added mass, damping and the two limits.
+void ReadRadiation(const std::string& path_1, const WamitCoefficientOptions& o,
+                   HydroCoefficients& c) {
+  const double rho = o.water_density_kg_per_m3, L = o.ulen_m;
+  std::map<double, std::pair<Matrix6, Matrix6>> per_omega;
+  ForEachLine(ReadRaoFile(path_1), [&](int line_number, std::string_view line) {
+    if (Tokens(line).empty()) return;
+    const RaoFieldError error(path_1, line_number);
+    const std::vector<double> v = Numbers(line, error, {4, 5}, "PER I J A B (A only at PER 0, -1)");
+    const int i = Mode(v[1], "I", error), j = Mode(v[2], "J", error);
+    const double scale = rho * std::pow(L, 3 + RotationCount(i, j));
+    if (v[0] == 0.0 || v[0] == -1.0) {
+      Matrix6& limit = v[0] == 0.0 ? c.added_mass_zero_frequency : c.added_mass_infinite_frequency;
+      (v[0] == 0.0 ? c.has_zero_frequency : c.has_infinite_frequency) = true;
+      limit[i][j] = v[3] * scale;
+      return;
+    }
+    if (!(v[0] > 0.0)) {
+      error.Throw("PER", RaoNum(v[0]) +
+                             " must be > 0, or 0 / -1 (the zero- and infinite-"
+                             "frequency limits)");
+    }
+    if (v.size() != 5) error.Throw("B", "missing (PER > 0 rows give PER I J A B)");
+    const double omega = OmegaOf(v[0], o);
+    auto& [a, b] = per_omega[omega];
+    a[i][j] = v[3] * scale;
+    b[i][j] = v[4] * scale * omega;
+  });
+  if (per_omega.empty()) throw ConfigError(path_1 + ": no rows with PER > 0");
+  for (const auto& [omega, ab] : per_omega) {
+    c.omegas_rad_per_s.push_back(omega);
+    c.added_mass.push_back(ab.first);
+    c.damping.push_back(ab.second);
+  }
+}
+
+// The .hst file: C̄_ij, dimensional in c.stiffness.
+void ReadHydrostatics(const std::string& path_hst, const WamitCoefficientOptions& o,
+                      HydroCoefficients& c) {
+  const double rho = o.water_density_kg_per_m3, g = o.g_m_per_s2, L = o.ulen_m;
+  ForEachLine(ReadRaoFile(path_hst), [&](int line_number, std::string_view line) {
+    if (Tokens(line).empty()) return;
+    const RaoFieldError error(path_hst, line_number);
+    const std::vector<double> v = Numbers(line, error, {3}, "I J C");
+    const int i = Mode(v[0], "I", error), j = Mode(v[1], "J", error);
+    c.stiffness[i][j] = v[2] * rho * g * std::pow(L, 2 + RotationCount(i, j));
+  });
+}
+
+// One excitation row of the .3 file, dimensional.
+struct ExcitationRow {
+  double omega_rad_per_s;
+  double heading_deg;
+  int dof;
+  std::complex<double> value;
+};
+
+// The .3 file's rows, X̄_i per (PER, BETA), at the frequencies c already holds (from path_1);
+// fills c.headings_deg (ascending, unique).
+std::vector<ExcitationRow> ReadExcitationRows(const std::string& path_3, const std::string& path_1,
+                                              const WamitCoefficientOptions& o,
+                                              HydroCoefficients& c) {
+  const double rho = o.water_density_kg_per_m3, g = o.g_m_per_s2, L = o.ulen_m;
+  std::vector<ExcitationRow> rows;
+  ForEachLine(ReadRaoFile(path_3), [&](int line_number, std::string_view line) {
+    if (Tokens(line).empty()) return;
+    const RaoFieldError error(path_3, line_number);
+    const std::vector<double> v = Numbers(line, error, {7}, "PER BETA I MOD PHA RE IM");
+    if (!(v[0] > 0.0)) error.Throw("PER", RaoNum(v[0]) + " must be > 0");
+    const int i = Mode(v[2], "I", error);
+    const double omega = OmegaOf(v[0], o);
+    if (!std::binary_search(c.omegas_rad_per_s.begin(), c.omegas_rad_per_s.end(), omega)) {
+      error.Throw("PER", RaoNum(v[0]) + " is not a period of " + path_1);
+    }
+    const double scale = rho * g * std::pow(L, IsRotation(i) ? 3 : 2);
+    rows.push_back({omega, WrapHeading_deg(v[1]), i, std::complex<double>(v[5], v[6]) * scale});
+    c.headings_deg.push_back(WrapHeading_deg(v[1]));
+  });
+  std::sort(c.headings_deg.begin(), c.headings_deg.end());
+  c.headings_deg.erase(std::unique(c.headings_deg.begin(), c.headings_deg.end()),
+                       c.headings_deg.end());
+  if (c.headings_deg.empty()) throw ConfigError(path_3 + ": no excitation rows");
+  return rows;
+}
+
+// Every ω of the .1 file at every heading, and no other: c.excitation from the rows.
+void PlaceExcitation(const std::vector<ExcitationRow>& rows, const std::string& path_3,
+                     const std::string& path_1, HydroCoefficients& c) {
+  c.excitation.assign(c.omegas_rad_per_s.size(),
+                      std::vector<std::array<std::complex<double>, kNumDof>>(
+                          c.headings_deg.size(), std::array<std::complex<double>, kNumDof>{}));
+  std::vector<std::vector<bool>> seen(c.omegas_rad_per_s.size(),
+                                      std::vector<bool>(c.headings_deg.size(), false));
+  for (const ExcitationRow& row : rows) {
+    const std::size_t w = IndexOf(c.omegas_rad_per_s, row.omega_rad_per_s);
+    const std::size_t h = IndexOf(c.headings_deg, row.heading_deg);
+    c.excitation[w][h][row.dof] = row.value;
+    seen[w][h] = true;
+  }
+  for (std::size_t w = 0; w < seen.size(); ++w) {
+    for (std::size_t h = 0; h < seen[w].size(); ++h) {
+      if (!seen[w][h]) {
+        throw ConfigError(path_3 + ": no excitation for omega " + RaoNum(c.omegas_rad_per_s[w]) +
+                          " rad/s at BETA " + RaoNum(c.headings_deg[h]) + " deg (every period of " +
+                          path_1 + " at every heading)");
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -140,94 +250,13 @@ HydroCoefficients ReadWamitCoefficients(const std::string& path_1,
                       " is not read: set vessel.wamit_iperout to 1 (period in s) or 2 "
                       "(frequency in rad/s)");
   }
-  const double rho = o.water_density_kg_per_m3, g = o.g_m_per_s2, L = o.ulen_m;
   const std::filesystem::path stem = std::filesystem::path(path_1).replace_extension();
   const std::string path_3 = stem.string() + ".3", path_hst = stem.string() + ".hst";
   HydroCoefficients c;
   c.time_sign = +1;
-
-  // .1: per frequency, A and B; PER = 0 and PER = −1 carry the ω → 0 and ω → ∞ limits of A.
-  std::map<double, std::pair<Matrix6, Matrix6>> per_omega;
-  ForEachLine(ReadRaoFile(path_1), [&](int line_number, std::string_view line) {
-    if (Tokens(line).empty()) return;
-    const RaoFieldError error(path_1, line_number);
-    const std::vector<double> v = Numbers(line, error, {4, 5}, "PER I J A B (A only at PER 0, -1)");
-    const int i = Mode(v[1], "I", error), j = Mode(v[2], "J", error);
-    const double scale = rho * std::pow(L, 3 + RotationCount(i, j));
-    if (v[0] == 0.0 || v[0] == -1.0) {
-      Matrix6& limit = v[0] == 0.0 ? c.added_mass_zero_frequency : c.added_mass_infinite_frequency;
-      (v[0] == 0.0 ? c.has_zero_frequency : c.has_infinite_frequency) = true;
-      limit[i][j] = v[3] * scale;
-      return;
-    }
-    if (!(v[0] > 0.0)) {
-      error.Throw("PER", RaoNum(v[0]) +
-                             " must be > 0, or 0 / -1 (the zero- and infinite-"
-                             "frequency limits)");
-    }
-    if (v.size() != 5) error.Throw("B", "missing (PER > 0 rows give PER I J A B)");
-    const double omega = OmegaOf(v[0], o);
-    auto& [a, b] = per_omega[omega];
-    a[i][j] = v[3] * scale;
-    b[i][j] = v[4] * scale * omega;
-  });
-  if (per_omega.empty()) throw ConfigError(path_1 + ": no rows with PER > 0");
-  for (const auto& [omega, ab] : per_omega) {
-    c.omegas_rad_per_s.push_back(omega);
-    c.added_mass.push_back(ab.first);
-    c.damping.push_back(ab.second);
-  }
-
-  // .hst: C̄_ij.
-  ForEachLine(ReadRaoFile(path_hst), [&](int line_number, std::string_view line) {
-    if (Tokens(line).empty()) return;
-    const RaoFieldError error(path_hst, line_number);
-    const std::vector<double> v = Numbers(line, error, {3}, "I J C");
-    const int i = Mode(v[0], "I", error), j = Mode(v[1], "J", error);
-    c.stiffness[i][j] = v[2] * rho * g * std::pow(L, 2 + RotationCount(i, j));
-  });
-
-  // .3: X̄_i per (PER, BETA); every ω of the .1 file and no other.
-  std::vector<std::tuple<double, double, int, std::complex<double>, int>> rows;
-  ForEachLine(ReadRaoFile(path_3), [&](int line_number, std::string_view line) {
-    if (Tokens(line).empty()) return;
-    const RaoFieldError error(path_3, line_number);
-    const std::vector<double> v = Numbers(line, error, {7}, "PER BETA I MOD PHA RE IM");
-    if (!(v[0] > 0.0)) error.Throw("PER", RaoNum(v[0]) + " must be > 0");
-    const int i = Mode(v[2], "I", error);
-    const double omega = OmegaOf(v[0], o);
-    if (!per_omega.count(omega)) {
-      error.Throw("PER", RaoNum(v[0]) + " is not a period of " + path_1);
-    }
-    const double scale = rho * g * std::pow(L, IsRotation(i) ? 3 : 2);
-    rows.emplace_back(omega, WrapHeading_deg(v[1]), i, std::complex<double>(v[5], v[6]) * scale,
-                      line_number);
-    c.headings_deg.push_back(WrapHeading_deg(v[1]));
-  });
-  std::sort(c.headings_deg.begin(), c.headings_deg.end());
-  c.headings_deg.erase(std::unique(c.headings_deg.begin(), c.headings_deg.end()),
-                       c.headings_deg.end());
-  if (c.headings_deg.empty()) throw ConfigError(path_3 + ": no excitation rows");
-  c.excitation.assign(c.omegas_rad_per_s.size(),
-                      std::vector<std::array<std::complex<double>, kNumDof>>(
-                          c.headings_deg.size(), std::array<std::complex<double>, kNumDof>{}));
-  std::vector<std::vector<bool>> seen(c.omegas_rad_per_s.size(),
-                                      std::vector<bool>(c.headings_deg.size(), false));
-  for (const auto& [omega, heading, dof, value, line] : rows) {
-    const std::size_t w = IndexOf(c.omegas_rad_per_s, omega);
-    const std::size_t h = IndexOf(c.headings_deg, heading);
-    c.excitation[w][h][dof] = value;
-    seen[w][h] = true;
-  }
-  for (std::size_t w = 0; w < seen.size(); ++w) {
-    for (std::size_t h = 0; h < seen[w].size(); ++h) {
-      if (!seen[w][h]) {
-        throw ConfigError(path_3 + ": no excitation for omega " + RaoNum(c.omegas_rad_per_s[w]) +
-                          " rad/s at BETA " + RaoNum(c.headings_deg[h]) + " deg (every period of " +
-                          path_1 + " at every heading)");
-      }
-    }
-  }
+  ReadRadiation(path_1, o, c);
+  ReadHydrostatics(path_hst, o, c);
+  PlaceExcitation(ReadExcitationRows(path_3, path_1, o, c), path_3, path_1, c);
   return c;
 }
 

@@ -109,6 +109,80 @@ double SiteVerticalInertia_kg(const mjModel* m, mjData* d, int site) {
   return 1.0 / inverse;
 }
 
+// The winch's scheduled payout at t: payout_speed_m_per_s over [payout_start_s, payout_stop_s),
+// ramped linearly over payout_ramp_s after the start and before the stop.
+double ScheduledPayout_m_per_s(const PayloadCouplingConfig& c, double t) {
+  if (t < c.payout_start_s || t >= c.payout_stop_s) return 0.0;
+  const double ramp_s = c.payout_ramp_s;
+  const double edge_s = std::min(t - c.payout_start_s, c.payout_stop_s - t);
+  return c.payout_speed_m_per_s * (ramp_s > 0.0 ? std::clamp(edge_s / ramp_s, 0.0, 1.0) : 1.0);
+}
+
+// The line's part of the report (in air: the whole report).
+CouplingReport LineReport(const LineStepResult& r, const LineEnds& ends, double axial_stiffness_N,
+                          double payload_mass_kg, double g_z_m_per_s2) {
+  CouplingReport rep;
+  rep.tension_top_N = r.tension_top_N;
+  rep.tension_bottom_N = r.tension_bottom_N;
+  rep.max_tension_N = r.max_tension_N;
+  rep.unstretched_length_m = r.unstretched_length_m;
+  rep.slack = r.slack;
+  rep.snap = r.snap;
+  for (int i = 0; i < 3; ++i) rep.force_on_crane_N[i] = r.mean_force_on_a_N[i];
+  rep.line_stiffness_N_per_m = axial_stiffness_N / r.unstretched_length_m;
+  rep.stretch_rate_m_per_s = ChordRate_m_per_s(ends) - ends.payout_speed_m_per_s;
+  rep.payload_mass_kg = payload_mass_kg;
+  rep.static_submerged_weight_N = payload_mass_kg * -g_z_m_per_s2;
+  return rep;
+}
+
+// The payload body's centre and world-frame linear velocity.
+hydro::PayloadKinematics PayloadKinematicsOf(const mjModel* m, const mjData* d, int body) {
+  hydro::PayloadKinematics k{};
+  mjtNum v6[6];
+  mj_objectVelocity(m, d, mjOBJ_BODY, body, v6, 0);
+  for (int i = 0; i < 3; ++i) {
+    k.centre_m[i] = d->xpos[3 * body + i];
+    k.velocity_m_per_s[i] = v6[3 + i];
+  }
+  return k;
+}
+
+// Water at the centre of buoyancy of the wetted part, against the local surface (the centre of
+// buoyancy has the centre's x, y); still water without a tracker.
+hydro::WaterState WaterAtPayload(const hydro::PayloadHydro& hydro,
+                                 const WaveKinematicsTracker* tracker, std::span<double> cache,
+                                 double density_kg_per_m3, const double centre_m[3], double t) {
+  hydro::WaterState water{};
+  water.density_kg_per_m3 = density_kg_per_m3;
+  double cob[3];
+  if (!tracker) {
+    hydro.CentreOfBuoyancy(centre_m, 0.0, cob);
+    return water;
+  }
+  water.surface_z_m = tracker->Elevation_m(centre_m[0], centre_m[1], t, cache);
+  hydro.CentreOfBuoyancy(centre_m, water.surface_z_m, cob);
+  const WaveKinematics k = tracker->Kinematics(cob[2], cache);
+  for (int i = 0; i < 3; ++i) {
+    water.velocity_m_per_s[i] = k.velocity_m_per_s[i];
+    water.acceleration_m_per_s2[i] = k.acceleration_m_per_s2[i];
+  }
+  return water;
+}
+
+// The water loads' part of the report; `lagged` the payload's lagged acceleration.
+void AddWaterLoads(const hydro::HydroForces& h, bool in_mass_matrix, const double* lagged,
+                   CouplingReport& rep) {
+  rep.submerged_fraction = h.submerged_fraction;
+  rep.slamming_N = h.slamming_N;
+  rep.added_mass_z_kg = h.added_mass_kg[2];
+  rep.drag_coefficient_z = h.drag_coefficient_z;
+  rep.keulegan_carpenter_z = h.keulegan_carpenter_z;
+  rep.hydrodynamic_z_N =
+      h.force_N[2] - h.buoyancy_N - (in_mass_matrix ? h.added_mass_kg[2] * lagged[2] : 0.0);
+  rep.static_submerged_weight_N -= h.buoyancy_N;
+}
+
 }  // namespace
 
 std::string PayloadCoupling::TimestepProblem(const mjModel* m, mjData* d, double dt_s) const {
@@ -135,57 +209,21 @@ CouplingReport PayloadCoupling::Apply(const mjModel* m, mjData* d, double t,
   LineEnds ends{};
   SiteState(m, d, rod_site_, ends.a_pos_m, ends.a_vel_m_per_s);
   SiteState(m, d, lift_site_, ends.b_pos_m, ends.b_vel_m_per_s);
-  if (t >= config_.payout_start_s && t < config_.payout_stop_s) {
-    const double ramp_s = config_.payout_ramp_s;
-    const double edge_s = std::min(t - config_.payout_start_s, config_.payout_stop_s - t);
-    ends.payout_speed_m_per_s =
-        config_.payout_speed_m_per_s * (ramp_s > 0.0 ? std::clamp(edge_s / ramp_s, 0.0, 1.0) : 1.0);
-  }
-  ends.payout_speed_m_per_s += extra_payout_m_per_s;
+  ends.payout_speed_m_per_s = ScheduledPayout_m_per_s(config_, t) + extra_payout_m_per_s;
   const LineStepResult r = line_.Advance(ends, m->opt.timestep, state.first(line_.state_size()));
   if (r.non_finite) throw ConfigError("hoist line: non-finite state");
   // The step-mean force: the impulse the line passed over the step, applied at each end
   // (ApplyPointForce: mj_applyFT's bits over the body's DOF chain only).
   ApplyPointForce(m, d, r.mean_force_on_a_N, ends.a_pos_m, rod_body_, d->qfrc_applied);
   ApplyPointForce(m, d, r.mean_force_on_b_N, ends.b_pos_m, payload_body_, d->qfrc_applied);
-  CouplingReport rep;
-  rep.tension_top_N = r.tension_top_N;
-  rep.tension_bottom_N = r.tension_bottom_N;
-  rep.max_tension_N = r.max_tension_N;
-  rep.unstretched_length_m = r.unstretched_length_m;
-  rep.slack = r.slack;
-  rep.snap = r.snap;
-  for (int i = 0; i < 3; ++i) rep.force_on_crane_N[i] = r.mean_force_on_a_N[i];
-  rep.line_stiffness_N_per_m = config_.line.axial_stiffness_N / r.unstretched_length_m;
-  rep.stretch_rate_m_per_s = ChordRate_m_per_s(ends) - ends.payout_speed_m_per_s;
-  rep.payload_mass_kg = m->body_mass[payload_body_];
-  rep.static_submerged_weight_N = rep.payload_mass_kg * -m->opt.gravity[2];
+  CouplingReport rep = LineReport(r, ends, config_.line.axial_stiffness_N,
+                                  m->body_mass[payload_body_], m->opt.gravity[2]);
   if (!config_.hydrodynamics) return rep;
 
-  hydro::PayloadKinematics body{};
-  mjtNum v6[6];
-  mj_objectVelocity(m, d, mjOBJ_BODY, payload_body_, v6, 0);
-  for (int i = 0; i < 3; ++i) {
-    body.centre_m[i] = d->xpos[3 * payload_body_ + i];
-    body.velocity_m_per_s[i] = v6[3 + i];
-  }
-  // Water at the centre of buoyancy of the wetted part, against the local surface (the centre
-  // of buoyancy has the centre's x, y).
-  hydro::WaterState water{};
-  water.density_kg_per_m3 = config_.water_density_kg_per_m3;
-  double cob[3];
-  if (tracker_) {
-    const std::span<double> cache = Cache(state);
-    water.surface_z_m = tracker_->Elevation_m(body.centre_m[0], body.centre_m[1], t, cache);
-    hydro_.CentreOfBuoyancy(body.centre_m, water.surface_z_m, cob);
-    const WaveKinematics k = tracker_->Kinematics(cob[2], cache);
-    for (int i = 0; i < 3; ++i) {
-      water.velocity_m_per_s[i] = k.velocity_m_per_s[i];
-      water.acceleration_m_per_s2[i] = k.acceleration_m_per_s2[i];
-    }
-  } else {
-    hydro_.CentreOfBuoyancy(body.centre_m, 0.0, cob);  // still water
-  }
+  const hydro::PayloadKinematics body = PayloadKinematicsOf(m, d, payload_body_);
+  const hydro::WaterState water = WaterAtPayload(hydro_, tracker_ ? &*tracker_ : nullptr,
+                                                 tracker_ ? Cache(state) : std::span<double>{},
+                                                 config_.water_density_kg_per_m3, body.centre_m, t);
   const double* lagged = state.data() + line_.state_size();
   const bool in_mass_matrix =
       config_.hydro.added_mass_coupling == hydro::AddedMassCoupling::kCallerAddsMass;
@@ -204,15 +242,7 @@ CouplingReport PayloadCoupling::Apply(const mjModel* m, mjData* d, double t,
                                          body, water, lagged, heave_velocity_amplitude_m_per_s);
   ApplyPointForce(m, d, h.force_N, h.centre_of_buoyancy_m, payload_body_, d->qfrc_applied);
   if (in_mass_matrix) AddAddedMassToMassMatrix(m, d, h.added_mass_kg);
-
-  rep.submerged_fraction = h.submerged_fraction;
-  rep.slamming_N = h.slamming_N;
-  rep.added_mass_z_kg = h.added_mass_kg[2];
-  rep.drag_coefficient_z = h.drag_coefficient_z;
-  rep.keulegan_carpenter_z = h.keulegan_carpenter_z;
-  rep.hydrodynamic_z_N =
-      h.force_N[2] - h.buoyancy_N - (in_mass_matrix ? h.added_mass_kg[2] * lagged[2] : 0.0);
-  rep.static_submerged_weight_N = m->body_mass[payload_body_] * -m->opt.gravity[2] - h.buoyancy_N;
+  AddWaterLoads(h, in_mass_matrix, lagged, rep);
   return rep;
 }
 

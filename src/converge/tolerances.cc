@@ -1,6 +1,7 @@
 #include "converge/tolerances.h"
 
 #include <cmath>
+#include <iterator>
 
 namespace ahcsim::converge {
 
@@ -11,7 +12,7 @@ constexpr double kDefaultRelTol = 0.05;
 // The README quotes efficiencies to 4 decimals, errors to 0.1 mm, pressures to 0.01 MPa and
 // energies to 0.01 MJ; a tolerance is a change that would alter a conclusion drawn from those
 // tables, not their last digit.
-std::vector<MetricTolerance> BuildMetricTable() {
+std::vector<MetricTolerance> SummaryRows() {
   using K = MetricKind;
   return {
       {"compensation_efficiency", K::kExtreme, 2e-3, 0.01,
@@ -49,7 +50,13 @@ std::vector<MetricTolerance> BuildMetricTable() {
        "plus 5%"},
       {"hydraulic_energy_J", K::kIntegral, 1e4, 5e-3,
        "the integral of P_s Q_supply: 0.5% plus 0.01 MJ (the README's resolution)"},
-      // The actuator's energy account (docs/hydraulics.md "Energy balance"), whole run.
+  };
+}
+
+// The actuator's energy account (docs/hydraulics.md "Energy balance"), whole run.
+std::vector<MetricTolerance> EnergyBalanceRows() {
+  using K = MetricKind;
+  return {
       {"energy_balance.source_J", K::kIntegral, 1e4, 5e-3, "as hydraulic_energy_J"},
       {"energy_balance.throughput_J", K::kIntegral, 1e4, 5e-3, "as hydraulic_energy_J"},
       {"energy_balance.delivered_to_mechanism_J", K::kIntegral, 1e4, 0.02,
@@ -62,7 +69,13 @@ std::vector<MetricTolerance> BuildMetricTable() {
        "integration error itself, first order in dt: it may halve per level; 0.01 MJ absolute"},
       {"energy_balance.residual_fraction", K::kIntegral, 1e-3, 0.5,
        "integration error as a share of the throughput: 0.1% absolute"},
-      // The stroke limiter's intervals (docs/stroke-management.md §4), whole run.
+  };
+}
+
+// The stroke limiter's intervals (docs/stroke-management.md §4), whole run, and the event counts.
+std::vector<MetricTolerance> StrokeLimitedAndEventRows() {
+  using K = MetricKind;
+  return {
       {"stroke_limited.count", K::kEventCount, 0, 0,
        "intervals of the shaped set-point: a count that moves with the step is an artefact"},
       {"stroke_limited.total_s", K::kIntegral, 0.05, 0.02,
@@ -73,8 +86,14 @@ std::vector<MetricTolerance> BuildMetricTable() {
        "as payload_heave_p2p_m, over the limited intervals"},
       {"event_counts", K::kEventCount, 0, 0,
        "an event that appears or disappears with the step is an artefact: counts must be equal"},
-      // The lift's phases (phases.<phase>.<key>, docs/hydro.md) use the rows above for the keys
-      // they share, and these.
+  };
+}
+
+// The lift's phases (phases.<phase>.<key>, docs/hydro.md) use the rows above for the keys they
+// share, and these.
+std::vector<MetricTolerance> LiftPhaseRows() {
+  using K = MetricKind;
+  return {
       {"duration_s", K::kExtreme, 0.02, 0.01,
        "time in a phase, counted in steps of the threshold-crossing submerged fraction: 1% plus "
        "20 ms"},
@@ -89,6 +108,17 @@ std::vector<MetricTolerance> BuildMetricTable() {
       {"line_tension.utilisation", K::kExtreme, 2e-3, 0.02,
        "the maximum tension over SWL x DAF: as line_tension.max_N"},
   };
+}
+
+std::vector<MetricTolerance> BuildMetricTable() {
+  std::vector<MetricTolerance> table;
+  for (std::vector<MetricTolerance> (*rows)() :
+       {SummaryRows, EnergyBalanceRows, StrokeLimitedAndEventRows, LiftPhaseRows}) {
+    std::vector<MetricTolerance> group = rows();
+    table.insert(table.end(), std::make_move_iterator(group.begin()),
+                 std::make_move_iterator(group.end()));
+  }
+  return table;
 }
 
 std::vector<EventTolerance> BuildEventTable() {

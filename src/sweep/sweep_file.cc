@@ -401,18 +401,10 @@ std::vector<SampledDimension> SampledDimensions(const std::string& file, const t
   return out;
 }
 
-SampleDesign ParseSample(const std::string& file, const toml::node& node, Loader& loader,
-                         const ScenarioSchema& schema, SweepDefinition& sweep,
-                         const std::set<std::string>& set_keys) {
-  const toml::table& t = TableOrFail(file, node, "sample", "count, method, seed, keys, factors");
-  for (const auto& [k, v] : t) {
-    const std::string key(k.str());
-    if (std::find(kSampleKeys.begin(), kSampleKeys.end(), key) == kSampleKeys.end())
-      Fail(file, "sample." + key,
-           "unknown key" + Hint(key, kSampleKeys) + " (valid: " + JoinNames(kSampleKeys) + ")");
-  }
-  SampleDesign design;
-  SampleSpec& spec = design.spec;
+// [sample]'s count, seed, method, pool and cdf (the keys and factors are read apart).
+SampleSpec ParseSampleSpec(const std::string& file, const toml::table& t,
+                           const SweepDefinition& sweep) {
+  SampleSpec spec;
   const toml::node* count = t.get("count");
   if (!count || !count->is_integer() || count->as_integer()->get() < 1 ||
       count->as_integer()->get() > static_cast<std::int64_t>(kMaxSamples))
@@ -451,36 +443,41 @@ SampleDesign ParseSample(const std::string& file, const toml::node& node, Loader
         Fail(file, "sample.cdf[" + std::to_string(i) + "]",
              UnknownColumnProblem(spec.cdf[i], columns));
   }
+  return spec;
+}
 
-  std::vector<SampledDimension> dims = SampledDimensions(file, t, "keys", false);
-  std::vector<SampledDimension> factors = SampledDimensions(file, t, "factors", true);
-  if (!factors.empty()) {
-    // A factor scales the value each key has in the base scenario with [set] applied.
-    const Scenario base = LoadScenario(sweep.base_file, schema, sweep.set_overrides);
-    for (SampledDimension& f : factors)
-      for (std::size_t i = 0; i < f.keys.size(); ++i) {
-        const std::string where = f.where + ".keys[" + std::to_string(i) + "]";
-        const KeySpec* key = schema.Find(f.keys[i]);
-        if (!key) Fail(file, where, "unknown scenario key \"" + f.keys[i] + "\"");
-        if (!base.Has(f.keys[i]))
-          Fail(file, where,
-               f.keys[i] + " has no value to scale in the base scenario; give it in [set]");
-        try {
-          f.base.push_back(base.Number(f.keys[i]));
-        } catch (const std::exception&) {
-          Fail(file, where, f.keys[i] + " is not a number");
-        }
+// Each factor's base values: the value each key has in the base scenario with [set] applied;
+// the factor's value replaces the [set] one in every case, so it is dropped from [set].
+void ReadFactorBases(const std::string& file, const ScenarioSchema& schema, SweepDefinition& sweep,
+                     std::vector<SampledDimension>& factors) {
+  const Scenario base = LoadScenario(sweep.base_file, schema, sweep.set_overrides);
+  for (SampledDimension& f : factors)
+    for (std::size_t i = 0; i < f.keys.size(); ++i) {
+      const std::string where = f.where + ".keys[" + std::to_string(i) + "]";
+      const KeySpec* key = schema.Find(f.keys[i]);
+      if (!key) Fail(file, where, "unknown scenario key \"" + f.keys[i] + "\"");
+      if (!base.Has(f.keys[i]))
+        Fail(file, where,
+             f.keys[i] + " has no value to scale in the base scenario; give it in [set]");
+      try {
+        f.base.push_back(base.Number(f.keys[i]));
+      } catch (const std::exception&) {
+        Fail(file, where, f.keys[i] + " is not a number");
       }
-    // The factor's value replaces the [set] one in every case: drop it from [set].
-    for (const SampledDimension& f : factors)
-      for (const std::string& key : f.keys)
-        sweep.set_overrides.erase(
-            std::remove_if(sweep.set_overrides.begin(), sweep.set_overrides.end(),
-                           [&](const std::string& o) { return o.rfind(key + "=", 0) == 0; }),
-            sweep.set_overrides.end());
-    dims.insert(dims.end(), std::make_move_iterator(factors.begin()),
-                std::make_move_iterator(factors.end()));
-  }
+    }
+  for (const SampledDimension& f : factors)
+    for (const std::string& key : f.keys)
+      sweep.set_overrides.erase(
+          std::remove_if(sweep.set_overrides.begin(), sweep.set_overrides.end(),
+                         [&](const std::string& o) { return o.rfind(key + "=", 0) == 0; }),
+          sweep.set_overrides.end());
+}
+
+// Every sampled key once, a scenario key, and neither in [set] (unless a factor scales it) nor a
+// grid or case key: spec.keys in the dimensions' order.
+void CheckSampledKeys(const std::string& file, const std::vector<SampledDimension>& dims,
+                      const ScenarioSchema& schema, const SweepDefinition& sweep,
+                      const std::set<std::string>& set_keys, SampleSpec& spec) {
   if (dims.empty())
     Fail(file, "sample", "no sampled parameters: give [sample.keys] or [sample.factors]");
   for (const SampledDimension& d : dims)
@@ -495,18 +492,23 @@ SampleDesign ParseSample(const std::string& file, const toml::node& node, Loader
         Fail(file, d.where, key + " is sampled twice");
       spec.keys.push_back(key);
     }
+}
 
+// The parameters of every sample: dimension d's unit sample mapped through its distribution, a
+// factor's times each key's base value; the scenario loader's checks, with the sample number.
+std::vector<std::vector<SweepParameter>> SampleParameters(const SampleSpec& spec,
+                                                          const std::vector<SampledDimension>& dims,
+                                                          Loader& loader) {
   const std::vector<std::vector<double>> u =
       UnitSamples(spec.method, spec.count, dims.size(), spec.seed);
-  design.params.resize(spec.count);
+  std::vector<std::vector<SweepParameter>> params(spec.count);
   for (std::size_t s = 0; s < spec.count; ++s)
     for (std::size_t j = 0; j < dims.size(); ++j) {
       const SampledDimension& d = dims[j];
       const double x = InverseCdf(d.dist, u[s][j]);
-      // The scenario loader's checks; its message gets the sample number.
       const auto parameter = [&](const std::string& key, const toml::node& value) {
         try {
-          design.params[s].push_back(loader.Parameter(key, d.where, value));
+          params[s].push_back(loader.Parameter(key, d.where, value));
         } catch (const ScenarioError& e) {
           throw ScenarioError(std::string(e.what()) + " (sample " + std::to_string(s) + ")");
         }
@@ -527,6 +529,30 @@ SampleDesign ParseSample(const std::string& file, const toml::node& node, Loader
       for (std::size_t i = 0; i < d.keys.size(); ++i)
         parameter(d.keys[i], toml::value<double>(factor * d.base[i]));
     }
+  return params;
+}
+
+SampleDesign ParseSample(const std::string& file, const toml::node& node, Loader& loader,
+                         const ScenarioSchema& schema, SweepDefinition& sweep,
+                         const std::set<std::string>& set_keys) {
+  const toml::table& t = TableOrFail(file, node, "sample", "count, method, seed, keys, factors");
+  for (const auto& [k, v] : t) {
+    const std::string key(k.str());
+    if (std::find(kSampleKeys.begin(), kSampleKeys.end(), key) == kSampleKeys.end())
+      Fail(file, "sample." + key,
+           "unknown key" + Hint(key, kSampleKeys) + " (valid: " + JoinNames(kSampleKeys) + ")");
+  }
+  SampleDesign design;
+  design.spec = ParseSampleSpec(file, t, sweep);
+  std::vector<SampledDimension> dims = SampledDimensions(file, t, "keys", false);
+  std::vector<SampledDimension> factors = SampledDimensions(file, t, "factors", true);
+  if (!factors.empty()) {
+    ReadFactorBases(file, schema, sweep, factors);
+    dims.insert(dims.end(), std::make_move_iterator(factors.begin()),
+                std::make_move_iterator(factors.end()));
+  }
+  CheckSampledKeys(file, dims, schema, sweep, set_keys, design.spec);
+  design.params = SampleParameters(design.spec, dims, loader);
   return design;
 }
 

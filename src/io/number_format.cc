@@ -3,11 +3,17 @@
 #include <charconv>
 #include <cstdio>
 
+#include "io/number_format_as.h"
+
 namespace ahcsim {
 
 std::string FormatNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
+  return FormatNumberAs(v, "%g");
+}
+
+std::string FormatNumberAs(double v, const char* printf_format) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, printf_format, v);
   std::string s = buf;
   // "1e+11" -> "1e11", "2.5e-05" -> "2.5e-5": the way engineers write it.
   const auto e = s.find('e');

@@ -1,12 +1,12 @@
 #include "regress/case_check.h"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "io/number_format.h"
+#include "io/number_format_as.h"
 #include "io/read_file.h"
 
 namespace ahcsim::regress {
@@ -161,18 +161,7 @@ SummaryNumbers ReadSummaryNumbers(const std::string& path) {
 }
 
 std::string TableNumber(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  std::string s = buf;
-  // "1e-06" -> "1e-6", "2.1e+07" -> "2.1e7", as FormatNumber writes exponents.
-  const auto e = s.find('e');
-  if (e != std::string::npos) {
-    std::string exponent = s.substr(e + 1);
-    const bool negative = exponent[0] == '-';
-    exponent.erase(0, exponent.find_first_not_of("+-0"));
-    s = s.substr(0, e) + "e" + (negative ? "-" : "") + (exponent.empty() ? "0" : exponent);
-  }
-  return s;
+  return FormatNumberAs(v, "%.9g");
 }
 
 std::vector<CheckResult> EvaluateCase(const SuiteSpec& suite, const CaseSpec& c,

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/splitmix64.h"
+
 namespace ahcsim {
 namespace {
 
@@ -13,18 +15,10 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // skipping it avoids 0 · ∞ from ω⁻⁵ at tiny ω.
 constexpr double kMaxExponent = 700.0;
 
-// splitmix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mixer.
-std::uint64_t Mix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 // (seed, component, stream) => uniform in [0, 1), from the top 53 bits; counter-based, so
 // component k's draws depend only on (seed, k) and not on n or on draw order.
 double Uniform01(std::uint64_t seed, std::uint64_t component, std::uint64_t stream) {
-  const std::uint64_t h = Mix64(Mix64(Mix64(seed) ^ component) ^ stream);
+  const std::uint64_t h = SplitMix64(SplitMix64(SplitMix64(seed) ^ component) ^ stream);
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 

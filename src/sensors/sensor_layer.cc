@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/splitmix64.h"
+
 namespace ahcsim {
 namespace {
 
@@ -76,20 +78,13 @@ int PeriodSteps(const std::string& field, double rate_hz, double dt_s) {
   return static_cast<int>(nearest);
 }
 
-// splitmix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mixer.
-std::uint64_t Mix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 // (seed, channel, sample index) => N(0, 1) by Box–Muller on two uniforms from the hash;
 // u1 ∈ (0, 1] keeps the log finite.
 double StandardNormal(std::uint64_t seed, int channel, std::int64_t sample_index) {
-  const std::uint64_t h1 = Mix64(Mix64(Mix64(seed) ^ static_cast<std::uint64_t>(channel)) ^
-                                 static_cast<std::uint64_t>(sample_index));
-  const std::uint64_t h2 = Mix64(h1);
+  const std::uint64_t h1 =
+      SplitMix64(SplitMix64(SplitMix64(seed) ^ static_cast<std::uint64_t>(channel)) ^
+                 static_cast<std::uint64_t>(sample_index));
+  const std::uint64_t h2 = SplitMix64(h1);
   const double u1 = static_cast<double>((h1 >> 11) + 1) * 0x1.0p-53;
   const double u2 = static_cast<double>(h2 >> 11) * 0x1.0p-53;
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);

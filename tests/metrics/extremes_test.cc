@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "io/splitmix64.h"
 #include "metrics/peaks.h"
 
 namespace {
@@ -23,14 +24,9 @@ using ahcsim::TurningPointRecorder;
 constexpr double kPi = 3.14159265358979323846;
 
 // Counter-based uniform in (0, 1): splitmix64 of (seed, k), as the sea's draws (docs/sea.md).
-std::uint64_t SplitMix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 double Uniform(std::uint64_t seed, std::uint64_t k) {
-  return (static_cast<double>(SplitMix(SplitMix(seed) ^ k) >> 11) + 0.5) * 0x1.0p-53;
+  using ahcsim::SplitMix64;
+  return (static_cast<double>(SplitMix64(SplitMix64(seed) ^ k) >> 11) + 0.5) * 0x1.0p-53;
 }
 
 PeakSet PeaksOf(const std::vector<double>& x, double dt_s, double hysteresis = 1e-9) {

@@ -14,6 +14,7 @@
 #include <numbers>
 #include <vector>
 
+#include "io/splitmix64.h"
 #include "plugins/hydraulic/control/dob_ancc.h"
 #include "plugins/hydraulic/control/pid.h"
 #include "tests/plugins/hydraulic/reference_plant.h"
@@ -52,10 +53,8 @@ Heave Sine(double amplitude_m = 3.0, double frequency_hz = 0.1) {
 
 // splitmix64: a fixed, portable pseudo-random sequence for the irregular sea's phases.
 double UnitFromSplitmix(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
+  const std::uint64_t z = SplitMix64(x);
+  x += 0x9e3779b97f4a7c15ULL;  // splitmix64's sequence: the state advances by its increment
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "io/splitmix64.h"
 #include "sea/heave_signal.h"
 #include "sea/spectrum.h"
 
@@ -22,10 +23,9 @@ namespace {
 struct Normal {
   std::uint64_t state;
   std::uint64_t Next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
+    const std::uint64_t z = SplitMix64(state);
+    state += 0x9e3779b97f4a7c15ULL;  // splitmix64's sequence: the state advances by its increment
+    return z;
   }
   double operator()() {
     const double u1 = static_cast<double>((Next() >> 11) + 1) * 0x1.0p-53;

@@ -69,6 +69,24 @@ std::string CountAttributes(const Counts& c) {
          "\"";
 }
 
+// The text XML writes for cp (text content, or an attribute value), or nullptr where cp stands for
+// itself. Quotes, tab and newline stay literal in text content and become entities in attributes
+// (where a parser would normalise whitespace); CR is always an entity.
+const char* Entity(std::uint32_t cp, bool attribute) {
+  struct Escape {
+    std::uint32_t cp;
+    const char* in_text;
+    const char* in_attribute;
+  };
+  static constexpr Escape kEscapes[] = {{'&', "&amp;", "&amp;"}, {'<', "&lt;", "&lt;"},
+                                        {'>', "&gt;", "&gt;"},   {'"', "\"", "&quot;"},
+                                        {'\'', "'", "&apos;"},   {'\t', "\t", "&#9;"},
+                                        {'\n', "\n", "&#10;"},   {'\r', "&#13;", "&#13;"}};
+  for (const Escape& e : kEscapes)
+    if (e.cp == cp) return attribute ? e.in_attribute : e.in_text;
+  return nullptr;
+}
+
 std::string Attr(const std::string& name, std::string_view value) {
   return " " + name + "=\"" + XmlEscape(value, true) + "\"";
 }
@@ -90,34 +108,11 @@ std::string XmlEscape(std::string_view text, bool attribute) {
       i += n;
       continue;
     }
-    switch (cp) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += attribute ? "&quot;" : "\"";
-        break;
-      case '\'':
-        out += attribute ? "&apos;" : "'";
-        break;
-      case '\t':
-        out += attribute ? "&#9;" : "\t";
-        break;
-      case '\n':
-        out += attribute ? "&#10;" : "\n";
-        break;
-      case '\r':
-        out += "&#13;";
-        break;
-      default:
-        out.append(text.substr(i, n));
-    }
+    const char* entity = Entity(cp, attribute);
+    if (entity)
+      out += entity;
+    else
+      out.append(text.substr(i, n));
     i += n;
   }
   return out;

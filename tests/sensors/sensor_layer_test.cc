@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/plugins/hydraulic/control/expect_refused.h"
 #include "tests/sensors/sensor_test_signals.h"
 
 namespace ahcsim {
@@ -240,12 +241,7 @@ TEST(SensorLayer, DifferentiatedStrokeRateIsBackwardDifference) {
 }
 
 void ExpectRefused(const SensorLayerConfig& config, const std::string& field) {
-  try {
-    SensorLayer layer(config, kDt_s);
-    ADD_FAILURE() << "no throw for " << field;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
+  ExpectRefusedNaming([&] { SensorLayer layer(config, kDt_s); }, field);
 }
 
 TEST(SensorLayer, RefusesBadConfigNamingTheField) {

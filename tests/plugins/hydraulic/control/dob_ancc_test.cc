@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/plugins/hydraulic/control/expect_refused.h"
+
 namespace ahcsim {
 namespace {
 
@@ -216,12 +218,7 @@ TEST(DobAncc, DiagnosticsNamesAndValues) {
 // ---- Validation -------------------------------------------------------------------------------
 
 void ExpectRefused(const DobAnccConfig& c, const std::string& field) {
-  try {
-    MakeDobAncc(c);
-    ADD_FAILURE() << "accepted a bad " << field;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
+  ExpectRefusedNaming([&] { MakeDobAncc(c); }, field);
 }
 
 TEST(DobAncc, ConfigValidationNamesTheField) {

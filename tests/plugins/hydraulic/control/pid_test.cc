@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/plugins/hydraulic/control/expect_refused.h"
+
 namespace ahcsim {
 namespace {
 
@@ -77,12 +79,7 @@ TEST(Pid, BackCalculationBoundsTheIntegralWhileSaturated) {
 }
 
 void ExpectRefused(const PidConfig& c, const std::string& field) {
-  try {
-    MakePid(c);
-    ADD_FAILURE() << "accepted a bad " << field;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
+  ExpectRefusedNaming([&] { MakePid(c); }, field);
 }
 
 TEST(Pid, ConfigValidationNamesTheField) {

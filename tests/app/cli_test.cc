@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/app/cli_expect.h"
 #include "tests/app/cli_util.h"
 
 namespace {
@@ -63,20 +64,12 @@ TEST(Cli, OutputRateSetsTheRowCount) {
   EXPECT_EQ(lines, 1 + 101);
 }
 
-struct BadInput {
-  std::string args;
-  std::string expected_in_message;
-};
+using BadInput = BadCommand;
 
 class CliRefuses : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliRefuses, WithStatus2TheKeyNamedAndNoOutput) {
-  const fs::path dir = FreshDir("bad");
-  const CliResult r = Ahcsim(GetParam().args + " -q -o " + dir.string());
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find(GetParam().expected_in_message), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
-  EXPECT_FALSE(fs::exists(dir));
+  ExpectRefusedWritingNothing(GetParam().args, GetParam().expected, FreshDir("bad"));
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -96,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadInput>& param_info) {
       // A readable test name from the offending key or file.
       std::string name;
-      for (char c : param_info.param.expected_in_message.substr(0, 24))
+      for (char c : param_info.param.expected.substr(0, 24))
         name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
       return name + "_" + std::to_string(param_info.index);
     });

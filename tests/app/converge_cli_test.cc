@@ -16,6 +16,7 @@
 
 #include "app/build.h"
 #include "converge/levels.h"
+#include "tests/app/cli_expect.h"
 #include "tests/app/cli_util.h"
 
 namespace {
@@ -144,20 +145,12 @@ TEST(ConvergeLevels, FactorsAreIncreasingWholeNumbers) {
   }
 }
 
-struct BadConverge {
-  std::string args;
-  std::string expected;
-};
+using BadConverge = BadCommand;
 
 class ConvergeRefuses : public ::testing::TestWithParam<BadConverge> {};
 
 TEST_P(ConvergeRefuses, WithStatus2OneLineAndNoOutput) {
-  const fs::path dir = FreshDir("bad");
-  const CliResult r = Ahcsim("converge " + GetParam().args + " -q -o " + dir.string());
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find(GetParam().expected), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
-  EXPECT_FALSE(fs::exists(dir));
+  ExpectRefusedWritingNothing("converge " + GetParam().args, GetParam().expected, FreshDir("bad"));
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../render/render_test_util.h"
+#include "tests/app/cli_expect.h"
 
 namespace ahcsim::render_test {
 namespace {
@@ -21,17 +22,11 @@ TEST(Divergence, StopsWithStatus3AndKeepsReadableOutputs) {
       " --set plant.k_v=1 --set plant.V_o_dead_m3=1e-7 --set plant.V_i_dead_m3=1e-7"
       " --set plant.relief_enabled=0 --set plant.anticav_enabled=0 -o " +
       dir.string());
-  EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_NE(r.err.find("diverged at t = "), std::string::npos) << r.err;
+  cli_test::ExpectOneLineExit(r, 3, "diverged at t = ");
   EXPECT_NE(r.err.find(" Pa is beyond 1e9 Pa"), std::string::npos) << r.err;  // the cause
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 
-  const auto summary = nlohmann::json::parse(Slurp(dir / "summary.json"));
-  EXPECT_EQ(summary.at("complete"), false);
-  EXPECT_EQ(summary.at("interrupted"), false);
+  const auto summary = cli_test::StoppedRunSummary(dir, false, 10.0);
   const double t_s = summary.at("sim_time_s").get<double>();
-  EXPECT_GT(t_s, 0.0);
-  EXPECT_LT(t_s, 10.0);
   const auto& events = summary.at("events");
   ASSERT_FALSE(events.empty());
   EXPECT_EQ(events.back().at("type"), "divergence");

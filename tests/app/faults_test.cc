@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/cli_expect.h"
 #include "tests/app/cli_util.h"
 
 namespace {
@@ -228,9 +229,7 @@ TEST(FaultSupervisorCli, WithoutItAStuckValveRunsIntoTheStop) {
 TEST(FaultSupervisorCli, AFaultTableWithoutStartIsRefused) {
   const RunOutput r =
       RunCli("scenarios/paper_sine_dob_ancc.toml", "--set faults.stroke_sensor.mode=nan");
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("faults.stroke_sensor.start_s"), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  ahcsim::cli_test::ExpectOneLineExit(r, 2, "faults.stroke_sensor.start_s");
 }
 
 TEST(FaultSupervisorCli, AnMruDropoutHasNoZeroMode) {

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "../render/render_test_util.h"
+#include "tests/app/cli_expect.h"
 
 namespace ahcsim::render_test {
 namespace {
@@ -77,12 +78,8 @@ TEST(Interrupt, FirstSignalFinishesTheOutputsAndMarksTheSummary) {
   EXPECT_NE(message.find("interrupted by SIGINT at t = "), std::string::npos) << message;
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
 
-  const auto summary = nlohmann::json::parse(Slurp(dir / "summary.json"));
-  EXPECT_EQ(summary.at("interrupted"), true);
-  EXPECT_EQ(summary.at("complete"), false);
+  const auto summary = cli_test::StoppedRunSummary(dir, true, 60.0);
   const double sim_time_s = summary.at("sim_time_s").get<double>();
-  EXPECT_GT(sim_time_s, 0.0);
-  EXPECT_LT(sim_time_s, 60.0);
   const int frames = summary.at("video").at("frames").get<int>();
   EXPECT_GT(frames, 0);
 

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -141,27 +142,43 @@ pid_t SpawnSweepOnceCasesAreRecorded(const std::string& sweep, const std::string
   return pid;
 }
 
+// The wait status of `ahcsim sweep SWEEP -j 1 -q -o OUT` sent `signal` once `cases` case files
+// are in DIR; none when the process could not be started or waited for.
+std::optional<int> SignalledSweepStatus(const std::string& sweep, const std::string& out,
+                                        const fs::path& dir, std::size_t cases, int signal) {
+  const pid_t pid = SpawnSweepOnceCasesAreRecorded(sweep, out, dir, cases);
+  if (pid <= 0) return std::nullopt;
+  EXPECT_EQ(::kill(pid, signal), 0);
+  int wstatus = 0;
+  if (::waitpid(pid, &wstatus, 0) != pid) return std::nullopt;
+  return wstatus;
+}
+
+// The sweep run again in OUT: it reports the `before` cases recorded by the stopped run as done
+// and ends with the reference run's table.
+void ExpectResumedToTheReference(const std::string& sweep, const std::string& out,
+                                 const fs::path& reference, std::size_t before) {
+  const CliResult r = Ahcsim("sweep " + sweep + " -j 2 -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find(std::to_string(before) + " done before"), std::string::npos) << r.err;
+  EXPECT_EQ(Slurp(fs::path(out) / "results.csv"), Slurp(reference / "results.csv"));
+}
+
 TEST(SweepCli, KilledSweepRestartedFinishesWithTheSameTable) {
   const fs::path reference = FreshDir("kill_ref"), dir = FreshDir("kill");
   ASSERT_EQ(Ahcsim("sweep " + kData + "grid_8.toml -j 2 -q -o " + reference.string()).status, 0);
 
   // A real process, killed with SIGKILL (no handler runs) once two cases are recorded.
   const std::string sweep = kData + "grid_8.toml", out = dir.string();
-  const pid_t pid = SpawnSweepOnceCasesAreRecorded(sweep, out, dir, 2);
-  ASSERT_GT(pid, 0);
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  int wstatus = 0;
-  ASSERT_EQ(::waitpid(pid, &wstatus, 0), pid);
-  ASSERT_TRUE(WIFSIGNALED(wstatus)) << "the sweep finished before it was killed";
+  const std::optional<int> wstatus = SignalledSweepStatus(sweep, out, dir, 2, SIGKILL);
+  ASSERT_TRUE(wstatus.has_value());
+  ASSERT_TRUE(WIFSIGNALED(*wstatus)) << "the sweep finished before it was killed";
   const auto before = CaseFiles(dir);
   ASSERT_GE(before.size(), 2u);
   ASSERT_LT(before.size(), 8u);
   EXPECT_FALSE(fs::exists(dir / "results.csv"));
 
-  const CliResult r = Ahcsim("sweep " + sweep + " -j 2 -o " + out);
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find(std::to_string(before.size()) + " done before"), std::string::npos) << r.err;
-  EXPECT_EQ(Slurp(dir / "results.csv"), Slurp(reference / "results.csv"));
+  ExpectResumedToTheReference(sweep, out, reference, before.size());
   EXPECT_EQ(Slurp(dir / "operability.json"), Slurp(reference / "operability.json"));
   // Finished cases were not run again: their files (wall time included) are untouched.
   const auto after = CaseFiles(dir);
@@ -177,21 +194,15 @@ TEST(SweepCli, TerminatedSweepExitsWithTheSignalStatusAndResumes) {
   const fs::path reference = FreshDir("term_ref"), dir = FreshDir("term");
   ASSERT_EQ(Ahcsim("sweep " + kData + "grid_8.toml -j 2 -q -o " + reference.string()).status, 0);
   const std::string sweep = kData + "grid_8.toml", out = dir.string();
-  const pid_t pid = SpawnSweepOnceCasesAreRecorded(sweep, out, dir, 1);
-  ASSERT_GT(pid, 0);
-  ASSERT_EQ(::kill(pid, SIGTERM), 0);
-  int wstatus = 0;
-  ASSERT_EQ(::waitpid(pid, &wstatus, 0), pid);
-  ASSERT_TRUE(WIFEXITED(wstatus)) << "the sweep did not handle SIGTERM";
-  EXPECT_EQ(WEXITSTATUS(wstatus), 128 + SIGTERM);
+  const std::optional<int> wstatus = SignalledSweepStatus(sweep, out, dir, 1, SIGTERM);
+  ASSERT_TRUE(wstatus.has_value());
+  ASSERT_TRUE(WIFEXITED(*wstatus)) << "the sweep did not handle SIGTERM";
+  EXPECT_EQ(WEXITSTATUS(*wstatus), 128 + SIGTERM);
   const auto before = CaseFiles(dir);
   ASSERT_GE(before.size(), 1u);
   ASSERT_LT(before.size(), 8u) << "the sweep finished before the signal";
 
-  const CliResult r = Ahcsim("sweep " + sweep + " -j 2 -o " + out);
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find(std::to_string(before.size()) + " done before"), std::string::npos) << r.err;
-  EXPECT_EQ(Slurp(dir / "results.csv"), Slurp(reference / "results.csv"));
+  ExpectResumedToTheReference(sweep, out, reference, before.size());
 }
 
 TEST(SweepCli, FailingCaseIsRecordedAndTheOthersFinish) {

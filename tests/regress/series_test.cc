@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "regress/suite.h"
+#include "tests/regress/suite_refusal.h"
 
 namespace ahcsim::regress {
 namespace {
@@ -22,12 +23,7 @@ TEST(SeriesCsv, ReadsWantedColumnsAndComments) {
 }
 
 std::string Refusal(const std::string& text) {
-  try {
-    ParseSeriesCsv(text, "x.csv");
-  } catch (const SuiteError& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  return SuiteRefusal([&] { ParseSeriesCsv(text, "x.csv"); });
 }
 
 TEST(SeriesCsv, RefusesBadFilesNamingTheLine) {

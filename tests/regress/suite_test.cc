@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "tests/regress/suite_refusal.h"
+
 namespace ahcsim::regress {
 namespace {
 
@@ -80,12 +82,7 @@ TEST(SuiteLoader, ReadsCasesWithDefaultsMerged) {
 
 // The message of the SuiteError `text` raises.
 std::string Refusal(const std::string& text) {
-  try {
-    ParseSuite(text, "s.toml");
-  } catch (const SuiteError& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  return SuiteRefusal([&] { ParseSuite(text, "s.toml"); });
 }
 
 const char kCaseHead[] = "[[case]]\nname = \"a\"\nscenario = \"a.toml\"\n";

@@ -34,22 +34,35 @@ std::vector<double> RunSteps(const ahcsim::Simulation& sim, mjData* d, int n) {
   return StateOf(sim.model(), d);
 }
 
+// A run of `warmup` steps copied with mj_copyData, then original and copy stepped `steps` more:
+// the original's state at the end, and whether the copy's is bit-identical to it.
+struct CopiedRun {
+  std::vector<double> original;
+  bool bit_identical = false;
+};
+
+CopiedRun RunOriginalAndCopy(const ahcsim::Simulation& sim, int warmup, int steps) {
+  mjData* original = sim.MakeData();
+  RunSteps(sim, original, warmup);
+  mjData* copy = mj_makeData(sim.model());
+  mj_copyData(copy, sim.model(), original);
+  CopiedRun run;
+  run.original = RunSteps(sim, original, steps);
+  run.bit_identical = BitIdentical(run.original, RunSteps(sim, copy, steps));
+  mj_deleteData(copy);
+  mj_deleteData(original);
+  return run;
+}
+
 TEST(SimulationState, PluginStateSurvivesCopyData) {
   const auto registry = ahcsim::MakeDefaultRegistry();
   // Spool dynamics and every element on, so spool state and all flows are exercised.
   const auto sim = MakeSim(registry, {"plant.spool_dynamics=second_order", "plant.gas_enabled=1",
                                       "plant.payload_weight=true"});
-  mjData* original = sim->MakeData();
-  RunSteps(*sim, original, 1500);
-  mjData* copy = mj_makeData(sim->model());
-  mj_copyData(copy, sim->model(), original);
-  const auto a = RunSteps(*sim, original, 2000);
-  const auto b = RunSteps(*sim, copy, 2000);
-  EXPECT_TRUE(BitIdentical(a, b));
+  const CopiedRun run = RunOriginalAndCopy(*sim, 1500, 2000);
+  EXPECT_TRUE(run.bit_identical);
   // And the state really moved (the check can fail).
-  EXPECT_NE(a[sim->model()->nq], 0.0);
-  mj_deleteData(copy);
-  mj_deleteData(original);
+  EXPECT_NE(run.original[sim->model()->nq], 0.0);
 }
 
 // The motion caches in userdata (vessel phasors, payload wave phasors, the 1-DOF irregular
@@ -61,15 +74,7 @@ TEST(SimulationState, SeaStateCachesSurviveCopyData) {
        {"scenarios/crane_sea_state4.toml", "scenarios/paper_random_dob_ancc.toml"}) {
     const auto sc = ahcsim::LoadScenarioFile(scenario, {});
     const ahcsim::Simulation sim(registry, ahcsim::BuildSimulationConfig(sc));
-    mjData* original = sim.MakeData();
-    RunSteps(sim, original, 1500);
-    mjData* copy = mj_makeData(sim.model());
-    mj_copyData(copy, sim.model(), original);
-    const auto a = RunSteps(sim, original, 2000);
-    const auto b = RunSteps(sim, copy, 2000);
-    EXPECT_TRUE(BitIdentical(a, b)) << scenario;
-    mj_deleteData(copy);
-    mj_deleteData(original);
+    EXPECT_TRUE(RunOriginalAndCopy(sim, 1500, 2000).bit_identical) << scenario;
   }
 }
 

@@ -28,6 +28,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
+# The report PNGs (charts, heat maps) are drawn on the CPU (src/render/raster.h): FreeType
+# renders their text in DejaVu Sans (fonts-dejavu-core), so plots never load OpenGL.
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+find_package(ZLIB REQUIRED)  # deflate of the PNG rows (src/render/png_writer.cc)
+find_file(AHCSIM_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED
+          NO_DEFAULT_PATH)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)  # OrcaFlex vessel types (RAOs)
 find_package(Eigen3 REQUIRED NO_MODULE)  # RAOs solved from hydrodynamic coefficients
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)  # Capytaine datasets
@@ -88,6 +94,8 @@ target_include_directories(ahcsim_render PUBLIC ${LODEPNG_INCLUDE_DIR})
 # OSMesa's header only: src/render/gl_context.cc opens the library on the first GL context, so
 # a run without video or plots never loads libLLVM (docs/performance.md, "Start-up and memory").
 target_include_directories(ahcsim_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(ahcsim_render PRIVATE PkgConfig::FREETYPE ZLIB::ZLIB)
+target_compile_definitions(ahcsim_render PRIVATE AHCSIM_FONT_PATH="${AHCSIM_FONT_FILE}")
 target_link_libraries(ahcsim_render PRIVATE ${CMAKE_DL_LIBS})
 # 4 the application: everything the CLI does, so tests can call it in-process.
 ahcsim_layer(ahcsim_app DIRS src/app LINKS ahcsim_hydraulic ahcsim_render ahcsim_studies)

@@ -1,6 +1,6 @@
 // DIR/converge.png of `ahcsim converge`: the payload heave z - z(0) of every level overlaid, and
 // below it each coarser level's difference from the finest, which shrinks with dt at the
-// integrator's order. Drawn with the project's chart renderer (mjr_figure on OSMesa).
+// integrator's order. Drawn on the CPU (render/report_chart.h).
 #pragma once
 
 #include <string>

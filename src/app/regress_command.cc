@@ -364,7 +364,7 @@ regress::CaseReport ReportCase(const SuiteSpec& suite, const PreparedCase& p, co
   return r;
 }
 
-// Plots on this thread, after the runs: one GL context, made here. A plot that cannot be drawn
+// Plots on this thread, after the runs (drawn on the CPU). A plot that cannot be drawn
 // is a warning; the failure it illustrates is reported anyway.
 void DrawPlots(const std::vector<PreparedCase>& cases,
                const std::vector<std::vector<OverlayPlotRequest>>& requests,

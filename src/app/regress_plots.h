@@ -1,6 +1,6 @@
 // The overlay plot a failing golden column explains itself with (docs/regress.md): one PNG per
 // column, golden and current on top, the difference current - golden below, drawn with the
-// project's chart renderer (mjr_figure on OSMesa). Call from one thread: it makes a GL context.
+// project's CPU chart renderer (render/report_chart.h); no GL context.
 #pragma once
 
 #include <string>

@@ -581,15 +581,15 @@ int ReportRunEnd(const Scenario& scenario, const RunOptions& options, const std:
 }  // namespace
 
 int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
-  // The plots' OSMesa is opened on the other core while the model loads and the run steps
-  // (docs/performance.md, "Start-up and memory"); the thread is joined on every return.
+  const bool want_video = options.video || scenario.Flag("output.video");
+  // The video's OSMesa is opened on the other core while the model loads (docs/performance.md,
+  // "Start-up and memory"); the thread is joined on every return. Plots need no OpenGL.
   std::jthread gl_preload;
-  if (scenario.Flag("output.plots")) gl_preload = std::jthread(PreloadOpenGl);
+  if (want_video) gl_preload = std::jthread(PreloadOpenGl);
   const PluginRegistry registry = MakeDefaultRegistry();
   const std::unique_ptr<Simulation> sim = MakeSimulationOrReport(scenario, registry);
   if (!sim) return 2;
   const double duration = scenario.Number("run.duration_s");
-  const bool want_video = options.video || scenario.Flag("output.video");
   std::int64_t out_every = 0;
   if (const std::string bad =
           RunSettingsProblem(scenario, sim->timestep_s(), want_video, &out_every);
@@ -632,15 +632,15 @@ int RunScenarioCommand(const Scenario& scenario, const RunOptions& options) {
   } catch (const RenderError& e) {
     return ReportRenderError(e);
   }
-  video.recorder.reset();  // releases the GL context before the plots make theirs
+  video.recorder.reset();  // releases the GL context
   csv.Commit();            // waits for the CSV worker's last rows: part of the run's wall time
   const double wall_s = observer.wall_s();
 
   Json j = RunSummaryWithFaults(scenario, metrics, outcome, wall_s);
   if (want_video) j["video"] = VideoJson(render, frames, scenario.Text("output.camera"));
   const Metrics m = metrics.Result();
-  // The plots come before summary.json so that its peak_rss_bytes covers them (they load
-  // OSMesa); summary.json is written even when they fail, as before.
+  // The plots (drawn on the CPU, no OpenGL) come before summary.json so that its
+  // peak_rss_bytes covers them; summary.json is written even when they fail, as before.
   std::optional<RenderError> plot_error;
   try {
     if (plots) plots->Write(dir + "/plots");
@@ -684,8 +684,9 @@ int RenderStillCommand(const Scenario& scenario, const StillOptions& options) {
   RunLoopOutcome outcome;
   try {
     FrameRecorder still(*sim, render.scene, RenderVesselPrescription(*sim), render.labels,
-                        FrameTimes::Still(options.time_s),
-                        [&path](const RgbImage& frame, double) { WritePng(path, frame); });
+                        FrameTimes::Still(options.time_s), [&path](const RgbImage& frame, double) {
+                          WritePng(path, frame, PngRowFilter::kAdaptive);
+                        });
     StillObserver observer(&still);
     d = sim->MakeData();
     outcome = RunSteps(*sim, d, RunStepCount(scenario, *sim), 0, nullptr, &observer);

@@ -58,6 +58,44 @@ ChartStyle ChartStyle::Overlay() {
           {0.92f, 0.94f, 0.96f},       {0.35f, 0.38f, 0.42f},     2.0f};
 }
 
+std::string ChartAxis::Label(int i) const {
+  char text[32];
+  const double v = lo + step * i;
+  std::snprintf(text, sizeof text, "%.*f", decimals, std::abs(v) < 1e-9 * step ? 0.0 : v);
+  return text;
+}
+
+ChartAxes ResolveAxes(const LineChart& chart) {
+  double x_lo = chart.x_lo, x_hi = chart.x_hi, y_lo = chart.y_lo, y_hi = chart.y_hi;
+  const bool auto_x = !(x_hi > x_lo), auto_y = !(y_hi > y_lo);
+  if (auto_x || auto_y) {
+    double dx_lo = 1e300, dx_hi = -1e300, dy_lo = 1e300, dy_hi = -1e300;
+    for (const auto& s : chart.series)
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+        dx_lo = std::min<double>(dx_lo, s.x[i]);
+        dx_hi = std::max<double>(dx_hi, s.x[i]);
+        dy_lo = std::min<double>(dy_lo, s.y[i]);
+        dy_hi = std::max<double>(dy_hi, s.y[i]);
+      }
+    if (dx_lo > dx_hi) dx_lo = dx_hi = dy_lo = dy_hi = 0;  // no data
+    if (auto_x) x_lo = dx_lo, x_hi = dx_hi;
+    if (auto_y) y_lo = dy_lo, y_hi = dy_hi + chart.legend_headroom * (dy_hi - dy_lo);
+  }
+  const auto axis = [](bool automatic, double lo, double hi, int ticks) {
+    ChartAxis a;
+    if (automatic) {
+      a.lines = NiceRange(&lo, &hi, ticks, &a.step);
+    } else {
+      a.lines = ticks + 1;
+      a.step = (hi - lo) / ticks;
+    }
+    a.lo = lo, a.hi = hi;
+    a.decimals = DecimalsFor(a.step);
+    return a;
+  };
+  return {axis(auto_x, x_lo, x_hi, chart.x_ticks), axis(auto_y, y_lo, y_hi, chart.y_ticks)};
+}
+
 ChartRenderer::ChartRenderer() : figure_(std::make_unique<mjvFigure>()) {}
 ChartRenderer::~ChartRenderer() = default;
 
@@ -78,40 +116,15 @@ void ChartRenderer::Draw(const LineChart& chart, const ChartStyle& style, mjrRec
   CopyText(f.title, sizeof f.title, chart.title);
   CopyText(f.xlabel, sizeof f.xlabel, chart.x_label);
 
-  double x_lo = chart.x_lo, x_hi = chart.x_hi, y_lo = chart.y_lo, y_hi = chart.y_hi;
-  const bool auto_x = !(x_hi > x_lo), auto_y = !(y_hi > y_lo);
-  if (auto_x || auto_y) {
-    double dx_lo = 1e300, dx_hi = -1e300, dy_lo = 1e300, dy_hi = -1e300;
-    for (const auto& s : chart.series)
-      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-        dx_lo = std::min<double>(dx_lo, s.x[i]);
-        dx_hi = std::max<double>(dx_hi, s.x[i]);
-        dy_lo = std::min<double>(dy_lo, s.y[i]);
-        dy_hi = std::max<double>(dy_hi, s.y[i]);
-      }
-    if (dx_lo > dx_hi) dx_lo = dx_hi = dy_lo = dy_hi = 0;  // no data
-    if (auto_x) x_lo = dx_lo, x_hi = dx_hi;
-    if (auto_y) y_lo = dy_lo, y_hi = dy_hi + chart.legend_headroom * (dy_hi - dy_lo);
-  }
-  double x_step = 0, y_step = 0;
-  if (auto_x) {
-    f.gridsize[0] = NiceRange(&x_lo, &x_hi, chart.x_ticks, &x_step);
-  } else {
-    f.gridsize[0] = chart.x_ticks + 1;
-    x_step = (x_hi - x_lo) / chart.x_ticks;
-  }
-  if (auto_y) {
-    f.gridsize[1] = NiceRange(&y_lo, &y_hi, chart.y_ticks, &y_step);
-  } else {
-    f.gridsize[1] = chart.y_ticks + 1;
-    y_step = (y_hi - y_lo) / chart.y_ticks;
-  }
-  f.range[0][0] = static_cast<float>(x_lo);
-  f.range[0][1] = static_cast<float>(x_hi);
-  f.range[1][0] = static_cast<float>(y_lo);
-  f.range[1][1] = static_cast<float>(y_hi);
-  std::snprintf(f.xformat, sizeof f.xformat, "%%.%df", DecimalsFor(x_step));
-  std::snprintf(f.yformat, sizeof f.yformat, "%%.%df", DecimalsFor(y_step));
+  const ChartAxes axes = ResolveAxes(chart);
+  f.gridsize[0] = axes.x.lines;
+  f.gridsize[1] = axes.y.lines;
+  f.range[0][0] = static_cast<float>(axes.x.lo);
+  f.range[0][1] = static_cast<float>(axes.x.hi);
+  f.range[1][0] = static_cast<float>(axes.y.lo);
+  f.range[1][1] = static_cast<float>(axes.y.hi);
+  std::snprintf(f.xformat, sizeof f.xformat, "%%.%df", axes.x.decimals);
+  std::snprintf(f.yformat, sizeof f.yformat, "%%.%df", axes.y.decimals);
   std::snprintf(f.minwidth, sizeof f.minwidth, "%s", "-00.00");
 
   const std::size_t lines = std::min<std::size_t>(chart.series.size(), mjMAXLINE);

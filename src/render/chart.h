@@ -1,6 +1,7 @@
-// Line charts drawn by MuJoCo's own 2-D renderer (mjvFigure / mjr_figure): title with the unit,
-// x-axis label, tick labels, grid and legend. Used for the live strip chart in videos and for the
-// PNG plots every run writes. MuJoCo's fonts are ASCII only, so every label must be ASCII.
+// Line charts: title with the unit, x-axis label, tick labels, grid and legend. ChartRenderer
+// draws them with MuJoCo's own 2-D renderer (mjvFigure / mjr_figure) for the live strip chart in
+// videos; the PNG plots are drawn on the CPU from the same LineChart (render/report_chart.h).
+// MuJoCo's fonts and the PNG glyph cache are ASCII only, so every label must be ASCII.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -34,18 +35,31 @@ struct LineChart {
   double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
   int x_ticks = 7, y_ticks = 5;  // approximate number of grid lines
   // Automatic y range: room above the data, as a fraction of its span, for the legend (which
-  // mjr_figure always draws top right, inside the plot).
+  // both renderers draw top right, inside the plot).
   double legend_headroom = 0.0;
 };
 
 // Line colours of the report charts, distinct on white and on the dark legend box: series i
 // takes kSeriesColours[i % 6] (sweep/sweep_file.cc allows at most 6 lines a plot).
 inline constexpr std::array<std::array<float, 3>, 6> kSeriesColours = {{{0.16f, 0.5f, 1.0f},
-                                                                       {1.0f, 0.56f, 0.1f},
-                                                                       {0.3f, 0.75f, 0.35f},
-                                                                       {0.9f, 0.3f, 0.3f},
-                                                                       {0.65f, 0.45f, 0.9f},
-                                                                       {0.6f, 0.6f, 0.62f}}};
+                                                                        {1.0f, 0.56f, 0.1f},
+                                                                        {0.3f, 0.75f, 0.35f},
+                                                                        {0.9f, 0.3f, 0.3f},
+                                                                        {0.65f, 0.45f, 0.9f},
+                                                                        {0.6f, 0.6f, 0.62f}}};
+
+// One axis of a chart as drawn: its range, grid lines lo, lo + step, ... hi (`lines` of them)
+// and the decimals its tick labels need.
+struct ChartAxis {
+  double lo = 0, hi = 1, step = 1;
+  int lines = 2, decimals = 0;
+  std::string Label(int i) const;  // tick label of grid line i
+};
+struct ChartAxes {
+  ChartAxis x, y;
+};
+// The axes of `chart`: its fixed ranges, or the data's widened to whole tick steps.
+ChartAxes ResolveAxes(const LineChart& chart);
 
 // The largest |v_i| over the finite values (0 when there are none).
 double MaxAbsFinite(const std::vector<double>& v);

@@ -1,11 +1,12 @@
 #include "render/heat_map.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
-#include <memory>
 
-#include "render/canvas.h"
+#include "render/font.h"
 #include "render/png_writer.h"
+#include "render/raster.h"
 
 namespace ahcsim {
 
@@ -15,50 +16,27 @@ constexpr int kMargin_px = 20;
 constexpr int kPanelGap_px = 50;
 constexpr int kCellGap_px = 2;
 constexpr int kSwatch_px = 18;
-constexpr std::array<float, 3> kInk{0.1f, 0.1f, 0.12f};
+constexpr Rgb kInk{0.1f, 0.1f, 0.12f};
 
-// mjr_makeContext needs a model; 2-D drawing needs nothing from it.
-mjModel* EmptyModel() {
-  static const char kXml[] = "<mujoco model=\"heat_map\"/>";
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  mj_makeEmptyFileVFS(vfs.get(), "heat_map.xml", static_cast<int>(sizeof kXml - 1));
-  const int i = mj_findFileVFS(vfs.get(), "heat_map.xml");
-  std::copy(kXml, kXml + sizeof kXml - 1, static_cast<char*>(vfs->filedata[i]));
-  char error[512] = "";
-  mjModel* m = mj_loadXML("heat_map.xml", vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (!m) throw RenderError(std::string("heat map: cannot make a model: ") + error);
-  return m;
-}
-
-// Draws with rectangles given from the top-left corner (mjrRect counts from the bottom).
+// Draws on the CPU raster with text in two sizes (render/font.h).
 class Painter {
  public:
-  explicit Painter(Canvas* canvas) : canvas_(canvas) {}
-  int width() const { return canvas_->width_px(); }
-  int height() const { return canvas_->height_px(); }
+  Painter(Raster* raster, const Font* normal, const Font* big)
+      : raster_(raster), normal_(normal), big_(big) {}
+  int width() const { return raster_->width_px(); }
+  int height() const { return raster_->height_px(); }
   int TextWidth(const std::string& text, bool big = false) const {
-    const mjrContext* con = canvas_->context();
-    int w = 0;
-    for (const char c : text) {
-      const auto u = static_cast<unsigned char>(c);
-      if (u < 127) w += big ? con->charWidthBig[u] : con->charWidth[u];
-    }
-    return w;
+    return (big ? big_ : normal_)->TextWidth(text);
   }
-  int LineHeight(bool big = false) const {
-    return big ? canvas_->context()->charHeightBig : canvas_->context()->charHeight;
-  }
-  mjrRect Rect(int x, int top, int w, int h) const { return {x, height() - top - h, w, h}; }
-  void Fill(int x, int top, int w, int h, std::array<float, 3> rgb) const {
-    mjr_rectangle(Rect(x, top, w, h), rgb[0], rgb[1], rgb[2], 1);
-  }
+  int LineHeight(bool big = false) const { return (big ? big_ : normal_)->LineHeight(); }
+  void Fill(int x, int top, int w, int h, Rgb rgb) const { raster_->FillRect({x, top, w, h}, rgb); }
   // Text centred in the box, on the box's colour.
-  void Label(int x, int top, int w, int h, const std::string& text, std::array<float, 3> bg,
+  void Label(int x, int top, int w, int h, const std::string& text, Rgb bg,
              bool big = false) const {
-    mjr_label(Rect(x, top, w, h), big ? mjFONT_BIG : mjFONT_NORMAL, text.c_str(), bg[0], bg[1],
-              bg[2], 1, kInk[0], kInk[1], kInk[2], canvas_->context());
+    Fill(x, top, w, h, bg);
+    const Font& font = big ? *big_ : *normal_;
+    font.Draw(raster_, x + (w - font.TextWidth(text)) / 2, top + (h - font.LineHeight()) / 2, text,
+              kInk);
   }
   // Text starting at x, on white.
   void Text(int x, int top, const std::string& text, bool big = false) const {
@@ -67,7 +45,8 @@ class Painter {
   }
 
  private:
-  Canvas* canvas_;
+  Raster* raster_;
+  const Font *normal_, *big_;
 };
 
 // Splits `text` at spaces into lines no wider than `width_px`.
@@ -133,15 +112,12 @@ RgbImage RenderHeatMap(const HeatMap& map, HeatMapSize size) {
                         std::to_string(panel.cells.size()) + " cells for " +
                         std::to_string(panel.x_labels.size()) + " x " +
                         std::to_string(panel.y_labels.size()) + " labels");
-  std::unique_ptr<mjModel, void (*)(mjModel*)> model(EmptyModel(), mj_deleteModel);
-  CanvasConfig config;
-  config.width_px = size.width_px;
-  config.height_px = size.height_px;
-  config.font_scale = 150;
-  config.msaa_samples = 0;  // axis-aligned rectangles and bitmap text: nothing to smooth
-  Canvas canvas(model.get(), config);
-  const Painter p(&canvas);
-  p.Fill(0, 0, p.width(), p.height(), {1, 1, 1});
+  Raster raster(size.width_px, size.height_px, {1, 1, 1});
+  // 18 and 26 px at 720 px tall, as mjr_label's 150 % fonts.
+  const int text_px =
+      std::clamp(static_cast<int>(std::lround(18.0 * size.height_px / 720.0)), 9, 36);
+  const Font normal(text_px), big(text_px * 3 / 2);
+  const Painter p(&raster, &normal, &big);
 
   const int line = p.LineHeight() + 8;
   const int title_h = p.LineHeight(true) + 16;
@@ -170,9 +146,7 @@ RgbImage RenderHeatMap(const HeatMap& map, HeatMapSize size) {
     top += line;
     p.Text(kMargin_px, top + 2, note);
   }
-  RgbImage image;
-  canvas.Read(&image);
-  return image;
+  return std::move(raster.image());
 }
 
 void WriteHeatMapPng(const HeatMap& map, const std::string& path, HeatMapSize size) {

@@ -1,6 +1,6 @@
 // Heat-map figures (the operability table of a sweep): one or more panels of coloured cells with
-// a value in each, axis labels, a legend and notes, drawn with MuJoCo's 2-D renderer (mjr_label
-// on an offscreen canvas, as the run plots are) and written as a PNG. Fonts are ASCII only.
+// a value in each, axis labels, a legend and notes, drawn on the CPU (render/raster.h and
+// render/font.h, as the run plots are) and written as a PNG. Text is printable ASCII only.
 #pragma once
 
 #include <array>
@@ -37,7 +37,7 @@ struct HeatMapSize {
   int height_px = 720;
 };
 
-// Throws RenderError (no GL context, or a panel whose cells do not match its labels).
+// Throws RenderError (no font, or a panel whose cells do not match its labels).
 RgbImage RenderHeatMap(const HeatMap& map, HeatMapSize size = {});
 // Renders and writes atomically. Throws RenderError.
 void WriteHeatMapPng(const HeatMap& map, const std::string& path, HeatMapSize size = {});

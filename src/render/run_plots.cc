@@ -1,11 +1,10 @@
 #include "render/run_plots.h"
 
 #include <filesystem>
-#include <memory>
 
 #include "cosim/simulation.h"
-#include "render/canvas.h"
 #include "render/png_writer.h"
+#include "render/report_chart.h"
 
 namespace ahcsim {
 
@@ -30,19 +29,10 @@ ChartSeries Series(const std::string& name, std::array<float, 3> rgb, const MinM
   return s;
 }
 
-// mjr_makeContext needs a model; charts need nothing from it, so an empty one will do.
-mjModel* EmptyModel() {
-  static const char kXml[] = "<mujoco model=\"plots\"/>";
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  mj_makeEmptyFileVFS(vfs.get(), "plots.xml", static_cast<int>(sizeof kXml - 1));
-  const int i = mj_findFileVFS(vfs.get(), "plots.xml");
-  std::copy(kXml, kXml + sizeof kXml - 1, static_cast<char*>(vfs->filedata[i]));
-  char error[512] = "";
-  mjModel* m = mj_loadXML("plots.xml", vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (!m) throw RenderError(std::string("plots: cannot make a model: ") + error);
-  return m;
+void CreateFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw RenderError(dir + ": cannot create folder: " + ec.message());
 }
 
 }  // namespace
@@ -106,7 +96,7 @@ std::vector<std::pair<std::string, LineChart>> RunPlots::Charts() const {
   valve.y_lo = -1.0;
   valve.y_hi = 1.5;  // room for the legend above the fully open spool
   valve.y_ticks = 5;
-  // mjr_figure draws line 0 last: the spool on top of its command.
+  // Series 0 is drawn last: the spool on top of its command.
   if (sig_x_v_ >= 0) valve.series.push_back(Series("spool x_v", kBlue, x_v_));
   if (sig_x_v_cmd_ >= 0) valve.series.push_back(Series("command x_v_cmd", kGrey, x_v_cmd_));
   out.emplace_back("valve.png", valve);
@@ -120,23 +110,13 @@ void RunPlots::Write(const std::string& dir, PlotSize size) const {
 
 void WriteChartPngs(const std::vector<std::pair<std::string, LineChart>>& charts,
                     const std::string& dir, PlotSize size) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw RenderError(dir + ": cannot create folder: " + ec.message());
-  std::unique_ptr<mjModel, void (*)(mjModel*)> model(EmptyModel(), mj_deleteModel);
-  CanvasConfig config;
-  config.width_px = size.width_px;
-  config.height_px = size.height_px;
-  config.font_scale = 100;
-  config.msaa_samples = 4;  // smooth lines; a few charts per run, so the cost is negligible
-  Canvas canvas(model.get(), config);
-  ChartRenderer renderer;
-  RgbImage image;
+  CreateFolder(dir);
+  const ChartFonts fonts = ChartFonts::ForHeight(size.height_px);
   for (const auto& [name, chart] : charts) {
-    mjr_rectangle(canvas.viewport(), 1, 1, 1, 1);
-    renderer.Draw(chart, ChartStyle::Report(), canvas.viewport(), canvas.context());
-    canvas.Read(&image);
-    WritePng(dir + "/" + name, image);
+    Raster raster(size.width_px, size.height_px, {1, 1, 1});
+    DrawReportChart(&raster, chart, ChartStyle::Report(), {0, 0, size.width_px, size.height_px},
+                    fonts);
+    WritePng(dir + "/" + name, raster.image());
   }
 }
 
@@ -147,27 +127,15 @@ void WriteStackedChartPngs(const std::vector<std::pair<std::string, std::vector<
   for (const auto& [name, charts] : pages)
     if (static_cast<int>(charts.size()) != per_page || per_page == 0)
       throw RenderError(dir + "/" + name + ": pages must hold the same number of charts");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw RenderError(dir + ": cannot create folder: " + ec.message());
-  std::unique_ptr<mjModel, void (*)(mjModel*)> model(EmptyModel(), mj_deleteModel);
-  CanvasConfig config;
-  config.width_px = chart_size.width_px;
-  config.height_px = chart_size.height_px * per_page;
-  config.font_scale = 100;
-  config.msaa_samples = 4;
-  Canvas canvas(model.get(), config);
-  ChartRenderer renderer;
-  RgbImage image;
+  CreateFolder(dir);
+  const ChartFonts fonts = ChartFonts::ForHeight(chart_size.height_px);
   for (const auto& [name, charts] : pages) {
-    mjr_rectangle(canvas.viewport(), 1, 1, 1, 1);
-    for (int i = 0; i < per_page; ++i) {  // GL's origin is bottom left: chart 0 on top
-      const mjrRect viewport{0, (per_page - 1 - i) * chart_size.height_px, chart_size.width_px,
-                             chart_size.height_px};
-      renderer.Draw(charts[i], ChartStyle::Report(), viewport, canvas.context());
-    }
-    canvas.Read(&image);
-    WritePng(dir + "/" + name, image);
+    Raster raster(chart_size.width_px, chart_size.height_px * per_page, {1, 1, 1});
+    for (int i = 0; i < per_page; ++i)  // chart 0 on top
+      DrawReportChart(&raster, charts[static_cast<std::size_t>(i)], ChartStyle::Report(),
+                      {0, i * chart_size.height_px, chart_size.width_px, chart_size.height_px},
+                      fonts);
+    WritePng(dir + "/" + name, raster.image());
   }
 }
 

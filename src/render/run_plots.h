@@ -1,4 +1,4 @@
-// The PNG plots every run writes to DIR/plots/, drawn with the offscreen renderer (mjr_figure):
+// The PNG plots every run writes to DIR/plots/, drawn on the CPU (render/report_chart.h):
 //   heave.png           crane-tip heave x_h - x_h(0) and payload heave z - z(0) [m]
 //   tracking_error.png  x_p - x_d [mm]
 //   pressures.png       chamber pressures P_i, P_o [MPa]
@@ -41,8 +41,7 @@ class RunPlots {
   MinMaxEnvelope tip_, payload_, error_, P_i_, P_o_, x_v_, x_v_cmd_;
 };
 
-// Renders charts one after another on one offscreen canvas (its own GL context, on the calling
-// thread) and writes each as a PNG. Throws RenderError.
+// Draws each chart on the CPU and writes it as a PNG. Throws RenderError.
 void WriteChartPngs(const std::vector<std::pair<std::string, LineChart>>& charts,
                     const std::string& dir, PlotSize size);
 

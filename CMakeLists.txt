@@ -87,10 +87,12 @@ target_link_libraries(ahcsim_model PRIVATE PkgConfig::YAMLCPP Eigen3::Eigen PkgC
 ahcsim_layer(ahcsim_hydraulic DIRS plugins/hydraulic LINKS ahcsim_model)
 ahcsim_layer(ahcsim_cosim DIRS src/cosim src/metrics LINKS ahcsim_model)
 ahcsim_layer(ahcsim_studies DIRS src/sweep src/regress src/converge LINKS ahcsim_model)
-# 3 the offscreen renderer: scene, stills, MP4 video and plots. FFmpeg and lodepng are public so
-# tests can decode what the renderer writes.
-ahcsim_layer(ahcsim_render DIRS src/render LINKS ahcsim_cosim PkgConfig::FFMPEG ${LODEPNG_LIBRARY})
+# 3 the offscreen renderer: scene, stills, MP4 video and plots. lodepng is public so tests can
+# decode what the renderer writes. FFmpeg's headers only: src/render/ffmpeg_api.cc opens its
+# libraries on the first video, so other commands never map them (~130 shared libraries).
+ahcsim_layer(ahcsim_render DIRS src/render LINKS ahcsim_cosim ${LODEPNG_LIBRARY})
 target_include_directories(ahcsim_render PUBLIC ${LODEPNG_INCLUDE_DIR})
+target_include_directories(ahcsim_render PRIVATE ${FFMPEG_INCLUDE_DIRS})
 # OSMesa's header only: src/render/gl_context.cc opens the library on the first GL context, so
 # a run without video or plots never loads libLLVM (docs/performance.md, "Start-up and memory").
 target_include_directories(ahcsim_render PRIVATE ${OSMESA_INCLUDE_DIRS})

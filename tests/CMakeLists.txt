@@ -14,7 +14,8 @@ get_target_property(AHCSIM_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECT
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/cosim/flexible_crane_test.cc APPEND PROPERTY
              COMPILE_OPTIONS "-isystem${AHCSIM_EIGEN_INCLUDES}")
 target_link_libraries(ahcsim_tests PRIVATE ahcsim_app GTest::gtest GTest::gtest_main
-                      PkgConfig::NETCDF)  # the Capytaine test writes its dataset
+                      PkgConfig::NETCDF  # the Capytaine test writes its dataset
+                      PkgConfig::FFMPEG)  # the video tests decode what the encoder wrote
 target_compile_options(ahcsim_tests PRIVATE ${AHCSIM_WARNINGS})
 target_compile_definitions(ahcsim_tests PRIVATE
   AHCSIM_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata"

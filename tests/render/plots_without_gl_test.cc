@@ -1,9 +1,11 @@
 // A run that writes its plots never loads OpenGL: after `ahcsim run` in this process (its own
 // process under CTest, one per test) with output.plots on, libOSMesa (and through it libLLVM,
-// ~120 MB of the run's peak before the plots were drawn on the CPU) is not mapped.
+// ~120 MB of the run's peak before the plots were drawn on the CPU) is not mapped. And the
+// ahcsim binary links neither OSMesa nor FFmpeg: both are opened on demand (video, render).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -39,6 +41,19 @@ TEST(PlotsWithoutGl, ARunWritesItsPlotsWithoutMappingOsMesa) {
   EXPECT_FALSE(Mapped("libOSMesa"));
   EXPECT_FALSE(Mapped("libLLVM"));
   std::filesystem::remove_all(dir);
+}
+
+TEST(PlotsWithoutGl, TheBinaryLinksNeitherFfmpegNorOsMesa) {
+  std::FILE* pipe = ::popen("readelf -d " AHCSIM_BINARY, "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string dynamic;
+  char buffer[4096];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
+    dynamic.append(buffer, n);
+  ASSERT_EQ(::pclose(pipe), 0);
+  ASSERT_NE(dynamic.find("libmujoco"), std::string::npos) << dynamic;  // the listing is real
+  for (const char* library : {"libavformat", "libavcodec", "libswscale", "libavutil", "libOSMesa"})
+    EXPECT_EQ(dynamic.find(library), std::string::npos) << library;
 }
 
 }  // namespace

@@ -113,13 +113,12 @@ foreach(s crane_sine crane_splash_zone_open_frame crane_lift_out crane_realistic
           crane_realistic_sea_state4)
   ahcsim_converge_case(${s} scenarios/${s}.toml "converge;converge_crane" FALSE)
 endforeach()
-# The slab's lowering as shipped, with the boom compensation fed from the load cell (docs/hydro.md):
-# pending. Its one stroke-limited interval in the hold (75.4-77.4 s) carries a payload heave
-# that moves 3.7 mm (p2p; tolerance 2.1 mm) and 5.6 mm (max; 1.6 mm) between dt and dt/4, since
-# the stroke shaper's hysteresis, hold and gated braking (docs/stroke-management.md §3) met the
-# compensation; every other metric and event agrees. Without the compensation it converges.
-ahcsim_converge_case(crane_splash_zone scenarios/crane_splash_zone.toml
-                     "converge;converge_crane;converge_pending" TRUE)
+# The slab's lowering as shipped, with the boom compensation fed from the load cell (docs/hydro.md),
+# and without it. The shipped case was pending until the stroke shaper's overrun gate decided on
+# the measured stroke's stopping point instead of the sign of its rate at rest
+# (docs/stroke-management.md "Independent of the sample period").
+ahcsim_converge_case(crane_splash_zone scenarios/crane_splash_zone.toml "converge;converge_crane"
+                     FALSE)
 ahcsim_converge_case(crane_splash_zone_uncompensated scenarios/crane_splash_zone.toml
                      "converge;converge_crane" FALSE
                      --set controller.nominal.deflection_from_tension=false

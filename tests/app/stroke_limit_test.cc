@@ -88,8 +88,11 @@ TEST(StrokeLimit, NoEndStopOnThePinnedSeaState4AndTheStopWithoutIt) {
 // gate took the lagging PID's error away there: over 120 s PID rigid 0.489 → 0.877 m max error,
 // σ-efficiency 0.919 → 0.825, 75 of 120 s limited. Cut to 60 s (metrics from 20 s), each value
 // in a band of ±4 % (max error) and ±0.004 (σ-efficiency) about the measured one; with the gate
-// let through (overrun_decel_m_per_s2 = 0.5) PID rigid measures 0.703 m and 0.866, ten times
-// outside. About 2 s of CPU per run.
+// let through (overrun_decel_m_per_s2 = 0.5) PID rigid measures 0.786 m and 0.820, ten times
+// outside. About 2 s of CPU per run. Re-measured 2026-12-22 after the same-instant rejoin gap
+// (docs/stroke-management.md "Independent of the sample period"): dob_ancc flexible moved from
+// 0.816 m, 0.8643 to 0.969 m, 0.9077 (shorter intervals: 18.0 s limited of 60 -> 12.0 s), the
+// others by less than their bands.
 struct SineCase {
   const char* controller;
   const char* structure;
@@ -98,9 +101,9 @@ struct SineCase {
 
 TEST(StrokeLimit, RealisticCraneSineKeepsItsTracking) {
   for (const SineCase& c :
-       {SineCase{"pid", "rigid", 0.2903, 0.9309}, SineCase{"pid", "flexible", 0.2491, 0.9394},
-        SineCase{"dob_ancc", "rigid", 0.6410, 0.9054},
-        SineCase{"dob_ancc", "flexible", 0.8160, 0.8643}}) {
+       {SineCase{"pid", "rigid", 0.2907, 0.9316}, SineCase{"pid", "flexible", 0.2539, 0.9399},
+        SineCase{"dob_ancc", "rigid", 0.6386, 0.9053},
+        SineCase{"dob_ancc", "flexible", 0.9694, 0.9077}}) {
     SCOPED_TRACE(std::string(c.controller) + " " + c.structure);
     const nlohmann::json s =
         RunScenario("scenarios/crane_realistic_sine.toml",

@@ -40,30 +40,45 @@ bool StrokeShaper::StopsBeyond(double limit, double x, double v, double dt_s) co
   return std::abs(v) > BrakingSpeed_m_per_s(left_m, c_.max_decel_m_per_s2, dt_s);
 }
 
-bool StrokeShaper::MeasuredBrakingApplies(const StrokeSetPoint& demand, double stroke_m, double v_m,
-                                          double dt_s) const {
-  if (v_m == 0.0) return false;
-  const double toward = v_m > 0.0 ? 1.0 : -1.0;  // the limit the cylinder moves to
-  const double stroke_left_m = soft_limit_m_ - toward * stroke_m;
-  if (std::abs(v_m) <= BrakingSpeed_m_per_s(stroke_left_m, c_.max_decel_m_per_s2, dt_s))
-    return false;
-  const double demand_left_m = soft_limit_m_ - toward * demand.x_m;
-  if (demand_left_m <= 0.0) return true;  // the demand is past the limit
-  return toward * demand.v_m_per_s >
-         BrakingSpeed_m_per_s(demand_left_m, c_.overrun_decel_m_per_s2, dt_s);
+double StrokeShaper::StoppingPoint_m(double x_m, double v_m_per_s, double decel_m_per_s2) {
+  return x_m + v_m_per_s * std::abs(v_m_per_s) / (2.0 * decel_m_per_s2);
+}
+
+int StrokeShaper::OverrunLimit(const StrokeSetPoint& demand, double stroke_m,
+                               double stroke_rate_m_per_s) const {
+  // The side is the measured stopping point's, not the rate's sign: a cylinder at rest past the
+  // soft limit overruns it whatever the sign of its noisy, near-zero rate.
+  const double stroke_stop_m =
+      StoppingPoint_m(stroke_m, stroke_rate_m_per_s, c_.max_decel_m_per_s2);
+  const int side = stroke_stop_m > soft_limit_m_ ? 1 : stroke_stop_m < -soft_limit_m_ ? -1 : 0;
+  if (side == 0) return 0;
+  const double demand_stop_m =
+      StoppingPoint_m(demand.x_m, demand.v_m_per_s, c_.overrun_decel_m_per_s2);
+  const bool demand_overruns =
+      side * demand.x_m > soft_limit_m_ || side * demand_stop_m > soft_limit_m_;
+  return demand_overruns ? side : 0;
+}
+
+double StrokeShaper::DemandTravel_m(const StrokeSetPoint& demand, double dt_s) {
+  return demand.v_m_per_s * dt_s - 0.5 * demand.a_m_per_s2 * dt_s * dt_s;
 }
 
 bool StrokeShaper::MayRelease(const StrokeSetPoint& demand, double stroke_m,
                               double stroke_rate_m_per_s, std::span<const double> s,
                               double dt_s) const {
   // Eq. S5: held for min_hold_s (half a step of slack against the accumulated sum), both
-  // stopping points release_margin_m inside the soft limits, and the set-point back on the
-  // demand.
+  // continuous stopping points release_margin_m inside the soft limits, and the set-point back
+  // on the demand at the same instant (the last set-point advanced by the demand's travel over
+  // the period, eq. S4a; unadvanced, the gap was biased by v_d·T: docs/stroke-management.md
+  // "Independent of the sample period").
   const double inner_m = soft_limit_m_ - c_.release_margin_m;
-  return s[kHeld] >= c_.min_hold_s - 0.5 * dt_s &&
-         !StopsBeyond(inner_m, demand.x_m, demand.v_m_per_s, dt_s) &&
-         !StopsBeyond(inner_m, stroke_m, stroke_rate_m_per_s, dt_s) &&
-         std::abs(demand.x_m - s[kX]) <= c_.rejoin_tolerance_m;
+  const auto inside = [&](double x_m, double v_m_per_s) {
+    return std::abs(x_m) <= inner_m &&
+           std::abs(StoppingPoint_m(x_m, v_m_per_s, c_.max_decel_m_per_s2)) <= inner_m;
+  };
+  return s[kHeld] >= c_.min_hold_s - 0.5 * dt_s && inside(demand.x_m, demand.v_m_per_s) &&
+         inside(stroke_m, stroke_rate_m_per_s) &&
+         std::abs(demand.x_m - (s[kX] + DemandTravel_m(demand, dt_s))) <= c_.rejoin_tolerance_m;
 }
 
 void StrokeShaper::Reset(const StrokeSetPoint& demand, std::span<double> s) const {
@@ -101,17 +116,18 @@ StrokeSetPoint StrokeShaper::Shape(const StrokeSetPoint& demand, double stroke_m
   // eq. S3 starts from where the cylinder is, not from where the set-point ran ahead to. Never
   // outward past it.
   double x = s[kX];
-  const double v_m = stroke_rate_m_per_s;
-  const bool overruns = MeasuredBrakingApplies(demand, stroke_m, v_m, dt_s);
-  if (overruns && ((v_m > 0.0 && x > stroke_m) || (v_m < 0.0 && x < stroke_m))) x = stroke_m;
-  // The gap: where following the demand's rate for this step leaves the set-point from it.
-  const double gap_m = demand.x_m - (x + demand.v_m_per_s * dt_s);
-  const double v_wanted = demand.v_m_per_s + c_.return_rate_per_s * gap_m;
+  const int overrun = OverrunLimit(demand, stroke_m, stroke_rate_m_per_s);  // +1, -1 or 0
+  if (overrun * (x - stroke_m) > 0.0) x = stroke_m;
+  // Eq. S4a: the gap at the same instant, the last set-point advanced by the demand's travel
+  // over the period (its rate and acceleration now), and the rate that keeps that offset.
+  const double travel_m = DemandTravel_m(demand, dt_s);
+  const double gap_m = demand.x_m - (x + travel_m);
+  const double v_wanted = travel_m / dt_s + c_.return_rate_per_s * gap_m;
   // Eq. S7: an overrunning cylinder (as in eq. S6) that leads its set-point toward a limit would
   // come to rest that far beyond the set-point's rest point: the set-point brakes to rest short
   // of the soft limit by the measured lead, so the cylinder, not the set-point, stops on it.
-  const double lead_up = overruns && v_m > 0.0 ? std::max(0.0, stroke_m - x) : 0.0;
-  const double lead_down = overruns && v_m < 0.0 ? std::max(0.0, x - stroke_m) : 0.0;
+  const double lead_up = overrun > 0 ? std::max(0.0, stroke_m - x) : 0.0;
+  const double lead_down = overrun < 0 ? std::max(0.0, x - stroke_m) : 0.0;
   const double v_up = BrakingSpeed_m_per_s(hi - lead_up - x, a, dt_s);
   const double v_down = BrakingSpeed_m_per_s(x + hi - lead_down, a, dt_s);
   double v = std::clamp(v_wanted, -v_down, v_up);

@@ -75,16 +75,22 @@ class StrokeShaper {
   // steps of dt_s (v_{n+1} = v_n − decel·dt, x_{n+1} = x_n + v_{n+1}·dt) comes to rest at it:
   //   v = decel·dt·(√(1/4 + 2·d/(decel·dt²)) − 1/2)   (→ √(2·decel·d) as dt → 0).
   static double BrakingSpeed_m_per_s(double distance_m, double decel_m_per_s2, double dt_s);
+  // Eq. S1b: where a motion at x with rate v comes to rest braked at decel in continuous time,
+  // x + v·|v|/(2·decel): the quantity the decisions other than the braking itself compare.
+  static double StoppingPoint_m(double x_m, double v_m_per_s, double decel_m_per_s2);
+  // Eq. S4a: the demand's travel over the period that ends now, from its rate and acceleration
+  // now: v_d·T − a_d·T²/2.
+  static double DemandTravel_m(const StrokeSetPoint& demand, double dt_s);
 
  private:
   enum Slot : int { kX = 0, kV, kLimited, kHeld };
   // Eq. S1: a motion at x with rate v, braked at max_decel in steps of dt_s, stops beyond the
   // limit ±limit_m: |v| exceeds the braking speed of eq. S3 for the stroke left ahead of it.
   bool StopsBeyond(double limit_m, double x_m, double v_m_per_s, double dt_s) const;
-  // Eqs. S6, S7 apply: the measured motion stops past the soft limit it moves to (eq. S1), and
-  // so does the demand braked at overrun_decel_m_per_s2.
-  bool MeasuredBrakingApplies(const StrokeSetPoint& demand, double stroke_m,
-                              double stroke_rate_m_per_s, double dt_s) const;
+  // Eqs. S6, S7 apply toward the soft limit +1 or -1 (0: neither): the measured stroke's
+  // continuous stopping point (eq. S1b) lies beyond that limit, and so does the demand's braked
+  // at overrun_decel_m_per_s2 (or the demand is past it).
+  int OverrunLimit(const StrokeSetPoint& demand, double stroke_m, double stroke_rate_m_per_s) const;
   // Eq. S5: the limited interval may end (hysteresis and minimum hold).
   bool MayRelease(const StrokeSetPoint& demand, double stroke_m, double stroke_rate_m_per_s,
                   std::span<const double> state, double dt_s) const;

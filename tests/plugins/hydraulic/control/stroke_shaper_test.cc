@@ -247,6 +247,78 @@ TEST(StrokeShaper, ALeadingCylinderStopsOnTheSoftLimitNotPastIt) {
   EXPECT_LT(out.v_m_per_s, StrokeShaper::BrakingSpeed_m_per_s(3.2 - x0, 1.0, kDt_s) - 0.1);
 }
 
+// The limited intervals of a demand sampled every dt_s: the demand is a 4 m, 16 s sine against
+// ±3.2 m (two intervals per period), the measured stroke the set-point behind a first-order lag
+// of lag_s (0: perfect tracking), advanced exactly over each period.
+struct Interval {
+  double start_s, end_s;
+};
+std::vector<Interval> SineIntervals(double dt_s, double lag_s) {
+  StrokeShaper shaper(Config());
+  std::vector<double> state(StrokeShaper::kStateSize);
+  const double w = 2.0 * M_PI / 16.0, A = 4.0;
+  shaper.Reset({0.0, A * w, 0.0}, state);
+  double x_m = 0.0, v_m = A * w, start_s = 0.0;
+  std::vector<Interval> intervals;
+  bool was = false;
+  const int steps = static_cast<int>(std::lround(40.0 / dt_s));
+  for (int n = 1; n <= steps; ++n) {
+    const double t = n * dt_s;
+    const StrokeSetPoint d{A * std::sin(w * t), A * w * std::cos(w * t),
+                           -A * w * w * std::sin(w * t)};
+    const StrokeSetPoint out = shaper.Shape(d, x_m, v_m, state, dt_s);
+    if (lag_s > 0.0) {
+      x_m += (1.0 - std::exp(-dt_s / lag_s)) * (out.x_m - x_m);
+      v_m = (out.x_m - x_m) / lag_s;
+    } else {
+      x_m = out.x_m;
+      v_m = out.v_m_per_s;
+    }
+    const bool now = StrokeShaper::Limited(state);
+    if (now && !was) start_s = t;
+    if (!now && was) intervals.push_back({start_s, t});
+    was = now;
+  }
+  return intervals;
+}
+
+TEST(StrokeShaper, LimitedIntervalsDoNotDependOnTheSamplePeriod) {
+  // docs/stroke-management.md "Independent of the sample period": the same demand sampled at
+  // 4 kHz, 1 kHz and 500 Hz starts and ends the same intervals. Before the gap of eq. S5 was
+  // taken at the same instant (eq. S4a) every interval ended 0.22 s earlier at 500 Hz than at
+  // 1 kHz (the 3-hour storm's 0.26 s per episode). Tolerance: the onset is sampled (one coarse
+  // period); the end, where the gap closes at k_r·tol = 2 mm/s, within 3 ms (measured 1 ms).
+  for (const double lag_s : {0.0, 0.05}) {
+    const std::vector<Interval> fine = SineIntervals(2.5e-4, lag_s);
+    ASSERT_EQ(fine.size(), 4u) << lag_s;
+    for (const double dt_s : {1e-3, 2e-3}) {
+      const std::vector<Interval> coarse = SineIntervals(dt_s, lag_s);
+      ASSERT_EQ(coarse.size(), fine.size()) << dt_s << " " << lag_s;
+      for (size_t i = 0; i < fine.size(); ++i) {
+        EXPECT_NEAR(coarse[i].start_s, fine[i].start_s, dt_s) << i << " " << dt_s << " " << lag_s;
+        EXPECT_NEAR(coarse[i].end_s, fine[i].end_s, 3e-3) << i << " " << dt_s << " " << lag_s;
+      }
+    }
+  }
+}
+
+TEST(StrokeShaper, AnOverrunDoesNotHangOnTheSignOfARateAtRest) {
+  // The shipped splash-zone lowering at 76 s (docs/stroke-management.md "Independent of the
+  // sample period"): the demand 0.2 m beyond +3.2 m, the cylinder at rest 5 mm past the soft
+  // limit and 15 mm ahead of its set-point. The braking from the measured stroke (S6, S7)
+  // decides on its continuous stopping point, so the set-point is the same for a rate of
+  // +1e-5 or -1e-5 m/s (the sensor's noise at rest). It was not: -1e-5 switched (S7) off.
+  Harness h(Config(), {3.19, 0.0, 0.0});
+  h.shaper.Shape({3.4, 0.0, 0.0}, 3.205, 0.0, h.state, kDt_s);
+  ASSERT_TRUE(StrokeShaper::Limited(h.state));
+  std::vector<double> other = h.state;
+  const StrokeSetPoint up = h.shaper.Shape({3.4, 0.0, 0.0}, 3.205, 1e-5, h.state, kDt_s);
+  const StrokeSetPoint down = h.shaper.Shape({3.4, 0.0, 0.0}, 3.205, -1e-5, other, kDt_s);
+  EXPECT_EQ(up.x_m, down.x_m);
+  EXPECT_EQ(up.v_m_per_s, down.v_m_per_s);
+  EXPECT_LE(up.x_m, 3.19);  // held: the cylinder, not the set-point, is on the limit
+}
+
 TEST(StrokeShaper, DisabledPassesTheDemand) {
   StrokeLimitConfig c = Config();
   c.enabled = false;

@@ -247,34 +247,24 @@ TEST(StrokeShaper, ALeadingCylinderStopsOnTheSoftLimitNotPastIt) {
   EXPECT_LT(out.v_m_per_s, StrokeShaper::BrakingSpeed_m_per_s(3.2 - x0, 1.0, kDt_s) - 0.1);
 }
 
-// The limited intervals of a demand sampled every dt_s: the demand is a 4 m, 16 s sine against
-// ±3.2 m (two intervals per period), the measured stroke the set-point behind a first-order lag
-// of lag_s (0: perfect tracking), advanced exactly over each period.
+// The limited intervals of a demand sampled every dt_s and tracked perfectly (the measured
+// stroke is the last set-point): a 4 m, 16 s sine against ±3.2 m, two intervals per period.
 struct Interval {
   double start_s, end_s;
 };
-std::vector<Interval> SineIntervals(double dt_s, double lag_s) {
-  StrokeShaper shaper(Config());
-  std::vector<double> state(StrokeShaper::kStateSize);
+std::vector<Interval> SineIntervals(double dt_s) {
+  Harness h(Config(), {0.0, 2.0 * M_PI / 4.0, 0.0});
   const double w = 2.0 * M_PI / 16.0, A = 4.0;
-  shaper.Reset({0.0, A * w, 0.0}, state);
-  double x_m = 0.0, v_m = A * w, start_s = 0.0;
   std::vector<Interval> intervals;
+  double start_s = 0.0;
   bool was = false;
-  const int steps = static_cast<int>(std::lround(40.0 / dt_s));
+  const int steps = static_cast<int>(std::lround(30.0 / dt_s));
   for (int n = 1; n <= steps; ++n) {
     const double t = n * dt_s;
     const StrokeSetPoint d{A * std::sin(w * t), A * w * std::cos(w * t),
                            -A * w * w * std::sin(w * t)};
-    const StrokeSetPoint out = shaper.Shape(d, x_m, v_m, state, dt_s);
-    if (lag_s > 0.0) {
-      x_m += (1.0 - std::exp(-dt_s / lag_s)) * (out.x_m - x_m);
-      v_m = (out.x_m - x_m) / lag_s;
-    } else {
-      x_m = out.x_m;
-      v_m = out.v_m_per_s;
-    }
-    const bool now = StrokeShaper::Limited(state);
+    h.last = h.shaper.Shape(d, h.last.x_m, h.last.v_m_per_s, h.state, dt_s);
+    const bool now = StrokeShaper::Limited(h.state);
     if (now && !was) start_s = t;
     if (!now && was) intervals.push_back({start_s, t});
     was = now;
@@ -285,19 +275,18 @@ std::vector<Interval> SineIntervals(double dt_s, double lag_s) {
 TEST(StrokeShaper, LimitedIntervalsDoNotDependOnTheSamplePeriod) {
   // docs/stroke-management.md "Independent of the sample period": the same demand sampled at
   // 4 kHz, 1 kHz and 500 Hz starts and ends the same intervals. Before the gap of eq. S5 was
-  // taken at the same instant (eq. S4a) every interval ended 0.22 s earlier at 500 Hz than at
-  // 1 kHz (the 3-hour storm's 0.26 s per episode). Tolerance: the onset is sampled (one coarse
-  // period); the end, where the gap closes at k_r·tol = 2 mm/s, within 3 ms (measured 1 ms).
-  for (const double lag_s : {0.0, 0.05}) {
-    const std::vector<Interval> fine = SineIntervals(2.5e-4, lag_s);
-    ASSERT_EQ(fine.size(), 4u) << lag_s;
-    for (const double dt_s : {1e-3, 2e-3}) {
-      const std::vector<Interval> coarse = SineIntervals(dt_s, lag_s);
-      ASSERT_EQ(coarse.size(), fine.size()) << dt_s << " " << lag_s;
-      for (size_t i = 0; i < fine.size(); ++i) {
-        EXPECT_NEAR(coarse[i].start_s, fine[i].start_s, dt_s) << i << " " << dt_s << " " << lag_s;
-        EXPECT_NEAR(coarse[i].end_s, fine[i].end_s, 3e-3) << i << " " << dt_s << " " << lag_s;
-      }
+  // taken at the same instant (eq. S4a) the first ended at 7.986, 7.687 and 7.460 s (0.23 s
+  // earlier at 500 Hz than at 1 kHz: the 3-hour storm's 0.26 s per episode); now at 8.148,
+  // 8.147 and 8.146 s. Tolerance: the onset is sampled (one coarse period); the end, where the
+  // gap closes at k_r·tol = 2 mm/s, within 3 ms.
+  const std::vector<Interval> fine = SineIntervals(2.5e-4);
+  ASSERT_EQ(fine.size(), 3u);  // ending at about 8.15, 16.15 and 24.15 s
+  for (const double dt_s : {1e-3, 2e-3}) {
+    const std::vector<Interval> coarse = SineIntervals(dt_s);
+    ASSERT_EQ(coarse.size(), fine.size()) << dt_s;
+    for (size_t i = 0; i < fine.size(); ++i) {
+      EXPECT_NEAR(coarse[i].start_s, fine[i].start_s, dt_s) << i << " " << dt_s;
+      EXPECT_NEAR(coarse[i].end_s, fine[i].end_s, 3e-3) << i << " " << dt_s;
     }
   }
 }

@@ -74,9 +74,10 @@ TEST(BoomDeflectionCrane, DobAnccPlusMeetsTheTargetsWithMarginOnTheRealisticSine
 // The realistic PID in sea state 4 (docs/crane.md "Damping the axial mode"): its error on the
 // flexible crane was the first axial mode (0.43 Hz) ringing, which the load cell's damping term
 // (BD3, controller.pid.axial_*) removes. Measured with the stroke shaper's hysteresis, hold and
-// gated braking (docs/stroke-management.md §3): flexible without it 232.2 mm; with it flexible
-// 167.8, rigid 152.4: the flexible crane 10.1 % above the rigid one (6.9 % before the shaper's
-// change: 166.9 against 155.7 mm), asserted as within 12 %.
+// gated braking (docs/stroke-management.md §3) and its same-instant rejoin gap ("Independent of
+// the sample period"): flexible without it 255.4 mm; with it flexible 165.9, rigid 157.3: the
+// flexible crane 5.5 % above the rigid one (before the same-instant gap 232.2, 167.8 and 152.4
+// mm, 10.1 %; before the hysteresis 166.9 against 155.7 mm), asserted as within 12 %.
 TEST(BoomDeflectionCrane, AxialDampingBringsTheRealisticPidInSeaState4WithinTwelvePercentOfRigid) {
   const std::string scenario = "scenarios/crane_realistic_sea_state4.toml";
   const std::string pid = " --set controller.type=pid";
@@ -85,11 +86,11 @@ TEST(BoomDeflectionCrane, AxialDampingBringsTheRealisticPidInSeaState4WithinTwel
       ::Run(scenario, pid + " --set crane.structure=rigid" + kUncompensated);
   const nlohmann::json before = ::Run(scenario, pid + kNoDamping);
   const nlohmann::json after = ::Run(scenario, pid);
-  EXPECT_NEAR(MaxError_mm(rigid), 152.41, 0.5);
-  EXPECT_NEAR(MaxError_mm(before), 232.24, 0.5);
-  EXPECT_NEAR(MaxError_mm(after), 167.80, 0.5);
+  EXPECT_NEAR(MaxError_mm(rigid), 157.34, 0.5);
+  EXPECT_NEAR(MaxError_mm(before), 255.36, 0.5);
+  EXPECT_NEAR(MaxError_mm(after), 165.94, 0.5);
   EXPECT_LT(MaxError_mm(after), 1.12 * MaxError_mm(rigid));
-  EXPECT_NEAR(SigmaEfficiency(after), 0.89649, 2e-4);
+  EXPECT_NEAR(SigmaEfficiency(after), 0.89865, 2e-4);
   EXPECT_GT(SigmaEfficiency(after), SigmaEfficiency(before) + 0.05);
   EXPECT_EQ(after.at("event_counts").at("end_stop").get<int>(), 0);
 }

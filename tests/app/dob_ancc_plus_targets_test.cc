@@ -177,7 +177,8 @@ TEST(DobAnccPlusTargets, FullCraneVariantsAsMeasuredAndBeatPredictionOffAndDobAn
   // prediction off, 1.1960 m dob_ancc; flexible uncompensated: 18.759 / 11.922 mm on the sine,
   // 14.213 / 6.383 mm in the sea, 46.41 mm prediction off, 0.8351 m dob_ancc; the dob_ancc
   // figures are of its unbounded observer, the default). dob_ancc: 1.1783 m before the stroke
-  // shaper's hysteresis and hold (docs/stroke-management.md §3); 0.19622 m with its observer
+  // shaper's hysteresis and hold (docs/stroke-management.md §3), 0.8185 m before its same-instant
+  // rejoin gap (same section, "Independent of the sample period"); 0.19622 m with its observer
   // bounded at the cylinder's capacity (docs/dob-ancc.md §11, off by default).
   ExpectMeasured(sine, "max_tracking_error_m", 10.852e-3);
   ExpectMeasured(sine, "rms_tracking_error_m", 4.549e-3);
@@ -188,9 +189,9 @@ TEST(DobAnccPlusTargets, FullCraneVariantsAsMeasuredAndBeatPredictionOffAndDobAn
   ExpectMeasured(sea, "compensation_efficiency", 0.978301);
   ExpectMeasured(sea, "compensation_efficiency_rms", 0.983604);
   ExpectMeasured(off, "max_tracking_error_m", 41.75e-3);
-  ExpectMeasured(dob, "max_tracking_error_m", 0.8185);
+  ExpectMeasured(dob, "max_tracking_error_m", 1.2915);
   // The prediction and dob_ancc_plus's other parts are what the efficiency gate cannot see:
-  // without them the error is 3.9x (prediction off; 4.8x on the rigid crane) and 75x
+  // without them the error is 3.9x (prediction off; 4.8x on the rigid crane) and 119x
   // (dob_ancc) larger.
   EXPECT_GT(Get(off, "max_tracking_error_m"), 2.0 * Get(sine, "max_tracking_error_m"));
   EXPECT_GT(Get(off, "rms_tracking_error_m"), 2.0 * Get(sine, "rms_tracking_error_m"));

@@ -277,15 +277,16 @@ TEST_P(CraneSeaStateSample, NoAlarmNoEndStopAndFewLimitedIntervals) {
   EXPECT_EQ(s.at("event_counts").at("fault_detected").get<int>(), 0) << Alarms(s);
   EXPECT_EQ(s.at("event_counts").at("end_stop").get<int>(), 0);
   // Hysteresis and hold (docs/stroke-management.md §3): s0020 had 38 intervals in 60 s, s0029
-  // 83; measured now 15 and 34 over these durations (12 and 13 with (S6), (S7) ungated, which
-  // held the set-point braked longer; §3's gate gives that back for the σ-efficiency).
+  // 83; measured 15 and 34 over these durations (12 and 13 with (S6), (S7) ungated, which
+  // held the set-point braked longer; §3's gate gives that back for the σ-efficiency), and 41
+  // for s0029 after the same-instant rejoin gap (§3 "Independent of the sample period").
   EXPECT_LE(s.at("stroke_limited").at("count").get<int>(), c.max_limited_intervals);
   fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Study, CraneSeaStateSample,
                          ::testing::Values(FailedSample{"pid", "s0020-8e8cb2acb917", 33.0, 18},
-                                           FailedSample{"pid", "s0029-055079d3941c", 55.0, 40}),
+                                           FailedSample{"pid", "s0029-055079d3941c", 55.0, 48}),
                          [](const ::testing::TestParamInfo<FailedSample>& p) {
                            return std::string(p.param.controller) + "_" +
                                   std::string(p.param.id).substr(0, 5);

@@ -44,15 +44,15 @@ Row RunRow(const std::string& scenario, const std::string& sets) {
 
 TEST(BoomDeflectionCrane, DobAnccOnTheSineClosesTheFlexibleGap) {
   const Row r = RunRow("scenarios/crane_sine.toml", "");
-  // With dob_ancc's observer bound (docs/dob-ancc.md §11, off by default): 24.20, 34.27,
-  // 23.45 mm and σ 0.99370.
-  EXPECT_NEAR(MaxError_mm(r.rigid), 25.90, 0.5);
-  EXPECT_NEAR(MaxError_mm(r.flexible_before), 36.89, 0.5);
-  EXPECT_NEAR(MaxError_mm(r.flexible_after), 25.96, 0.5);
-  // The gap rigid → flexible (10.1 mm) shrinks to under a tenth (measured −0.75 mm).
+  // With dob_ancc's observer bound (docs/dob-ancc.md §11, on by default) and the equilibrium
+  // start (docs/crane.md); before both: 25.90, 36.89, 25.96 mm and σ 0.99205.
+  EXPECT_NEAR(MaxError_mm(r.rigid), 24.11, 0.5);
+  EXPECT_NEAR(MaxError_mm(r.flexible_before), 34.22, 0.5);
+  EXPECT_NEAR(MaxError_mm(r.flexible_after), 23.39, 0.5);
+  // The gap rigid → flexible (10.1 mm) shrinks to under a tenth (measured −0.72 mm).
   EXPECT_LT(MaxError_mm(r.flexible_after) - MaxError_mm(r.rigid),
             0.1 * (MaxError_mm(r.flexible_before) - MaxError_mm(r.rigid)));
-  EXPECT_NEAR(SigmaEfficiency(r.flexible_after), 0.99205, 2e-4);
+  EXPECT_NEAR(SigmaEfficiency(r.flexible_after), 0.99374, 2e-4);
   EXPECT_GT(SigmaEfficiency(r.flexible_after), SigmaEfficiency(r.flexible_before));
 }
 
@@ -75,9 +75,10 @@ TEST(BoomDeflectionCrane, DobAnccPlusMeetsTheTargetsWithMarginOnTheRealisticSine
 // flexible crane was the first axial mode (0.43 Hz) ringing, which the load cell's damping term
 // (BD3, controller.pid.axial_*) removes. Measured with the stroke shaper's hysteresis, hold and
 // gated braking (docs/stroke-management.md §3) and its same-instant rejoin gap ("Independent of
-// the sample period"): flexible without it 255.4 mm; with it flexible 165.9, rigid 157.3: the
-// flexible crane 5.5 % above the rigid one (before the same-instant gap 232.2, 167.8 and 152.4
-// mm, 10.1 %; before the hysteresis 166.9 against 155.7 mm), asserted as within 12 %.
+// the sample period") and the equilibrium start (docs/crane.md): flexible without it 236.7 mm;
+// with it flexible 168.4, rigid 155.6: the flexible crane 8.2 % above the rigid one (before the
+// equilibrium start 255.4, 165.9 and 157.3 mm; before the same-instant gap 232.2, 167.8 and
+// 152.4 mm, 10.1 %; before the hysteresis 166.9 against 155.7 mm), asserted as within 12 %.
 TEST(BoomDeflectionCrane, AxialDampingBringsTheRealisticPidInSeaState4WithinTwelvePercentOfRigid) {
   const std::string scenario = "scenarios/crane_realistic_sea_state4.toml";
   const std::string pid = " --set controller.type=pid";
@@ -86,11 +87,11 @@ TEST(BoomDeflectionCrane, AxialDampingBringsTheRealisticPidInSeaState4WithinTwel
       ::Run(scenario, pid + " --set crane.structure=rigid" + kUncompensated);
   const nlohmann::json before = ::Run(scenario, pid + kNoDamping);
   const nlohmann::json after = ::Run(scenario, pid);
-  EXPECT_NEAR(MaxError_mm(rigid), 157.34, 0.5);
-  EXPECT_NEAR(MaxError_mm(before), 255.36, 0.5);
-  EXPECT_NEAR(MaxError_mm(after), 165.94, 0.5);
+  EXPECT_NEAR(MaxError_mm(rigid), 155.57, 0.5);
+  EXPECT_NEAR(MaxError_mm(before), 236.72, 0.5);
+  EXPECT_NEAR(MaxError_mm(after), 168.37, 0.5);
   EXPECT_LT(MaxError_mm(after), 1.12 * MaxError_mm(rigid));
-  EXPECT_NEAR(SigmaEfficiency(after), 0.89865, 2e-4);
+  EXPECT_NEAR(SigmaEfficiency(after), 0.90003, 2e-4);
   EXPECT_GT(SigmaEfficiency(after), SigmaEfficiency(before) + 0.05);
   EXPECT_EQ(after.at("event_counts").at("end_stop").get<int>(), 0);
 }

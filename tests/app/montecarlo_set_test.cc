@@ -372,15 +372,15 @@ nlohmann::json CaseParams(const fs::path& out, const std::string& id) {
   return nlohmann::json::object();
 }
 
-// The crane sine stuck-spool study's slowest samples (COUNT=20 STUDY=faults
-// bench/supervisor_montecarlo.sh, docs/faults.md §7.1), each re-run alone from its id to a little
-// past its detection. In all three one chamber cavitates while the spool is stuck open, and
-// before the single-chamber flow check (§3.3) every valve check paused there: PID s0003 and
-// s0018 were detected after 1.914 s and 1.395 s (now 0.069 s and 0.040 s), dob_ancc_plus s0006
-// after 7.197 s (now 4.977 s: the spool stuck at −0.58 of a command saturated at −1 passes the
-// flow check's 30 % gain allowance until the command swings, §8). Bounds: the measured value
-// plus 0.2 s for the first two (the latency of a judgement a few samples later), and 5.5 s for
-// s0006, which fails on the old code. About 6 CPU-seconds.
+// The crane sine stuck-spool study's slowest samples found by the flow check (COUNT=20
+// STUDY=faults bench/supervisor_montecarlo.sh, docs/faults.md §7.1), each re-run alone from its id
+// to a little past its detection. On the set before the payload factor moved the gas charge with
+// the payload (docs/robustness.md), one chamber cavitated while the spool was stuck open, and
+// before the single-chamber flow check (§3.3) every valve check paused there (PID 1.9 s, dob_ancc_plus
+// 7.2 s; 0.07 and 5.0 s with it). On the current set, with the equilibrium start and dob_ancc's
+// bound: PID s0005 0.408 s, s0019 0.413 s, dob_ancc_plus s0006 1.507 s (the study's slowest,
+// just past the 1.5 s bound of docs/faults.md: reported there). Bounds: the measured value plus
+// 0.2 s (the latency of a judgement a few samples later). About 4 CPU-seconds.
 struct StuckSample {
   const char* controller;
   const char* id;     // sample id of the 20-sample design with the sampled fault time
@@ -430,10 +430,10 @@ TEST_P(CraneStuckSpoolSample, DetectedByTheFlowCheckWithinItsBound) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Study, CraneStuckSpoolSample,
-                         ::testing::Values(StuckSample{"pid", "s0003-8d5dbc5d3716", 11.5, 0.27},
-                                           StuckSample{"pid", "s0018-0edee5ed3d46", 21.0, 0.24},
-                                           StuckSample{"dob_ancc_plus", "s0006-bf7f0a2222d4", 19.5,
-                                                       5.5}),
+                         ::testing::Values(StuckSample{"pid", "s0005-ec42b7312031", 18.6, 0.61},
+                                           StuckSample{"pid", "s0019-5fd5a036fe74", 7.7, 0.61},
+                                           StuckSample{"dob_ancc_plus", "s0006-db08c90f8647", 16.2,
+                                                       1.71}),
                          [](const ::testing::TestParamInfo<StuckSample>& p) {
                            return std::string(p.param.controller) + "_" +
                                   std::string(p.param.id).substr(0, 5);

@@ -90,8 +90,9 @@ endforeach()
 # Hs 3.0 m, seed 7 (docs/convergence.md "CTest cases"). At 150° every metric and event agrees.
 # At 120°/Hs 3 m the compensator is far past its 7 m stroke (tip p2p 15.3 m) and the line load
 # back-drives it at full spool (docs/stroke-management.md §5). Pending (docs/convergence.md
-# "CTest cases"): with the crane's equilibrium start and DOB-ANCC's observer bound (both default
-# since session 9, docs/crane.md "Equilibrium start", docs/dob-ancc.md §11) it fails 3 checks: a
+# "CTest cases"): with the crane's equilibrium start (the default since session 9, docs/crane.md
+# "Equilibrium start") and DOB-ANCC's observer bound (set here; off by default, docs/dob-ancc.md
+# §11; without it the observer winds up and 77 checks fail) it fails 3 checks: a
 # relief opening at 80.129 s at dt/4 only (no graze: 23.9 MPa at dt), hence the relief count,
 # and the energy delivered to the mechanism, -14.5 kJ against a 12.1 kJ tolerance. Enable with
 # -DAHCSIM_CONVERGE_PENDING=ON, run with `ctest -L converge_crane`.
@@ -103,6 +104,7 @@ ahcsim_converge_case(crane_sea_state4_heading150 scenarios/crane_sea_state4.toml
                      --set sea.Hs_m=2.5 --set seed=1)
 ahcsim_converge_case(crane_sea_state4_heading120_hs3_seed7 scenarios/crane_sea_state4.toml
                      "converge;converge_crane;converge_pending" TRUE ${AHCSIM_CRANE_PINS}
+                     --set controller.dob_ancc.disturbance_limit_capacity_ratio=1
                      --set sea.heading_deg=120
                      --set sea.Hs_m=3.0 --set seed=7)
 # The other crane scenarios converge today (about 3 s of CPU each): run by default.

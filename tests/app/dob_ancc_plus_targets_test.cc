@@ -83,17 +83,16 @@ TEST(DobAnccPlusTargets, RealisticSineHolds35mmAndBeatsPredictionOffAndDobAncc) 
   ExpectMeasured(on, "compensation_efficiency", 0.998336);
   ExpectMeasured(off, "max_tracking_error_m", 46.16e-3);
   ExpectMeasured(off, "rms_tracking_error_m", 30.27e-3);
-  // With its observer bound (the default since the equilibrium start, docs/dob-ancc.md §11;
-  // 71.22 / 34.26 mm without it).
-  ExpectMeasured(dob, "max_tracking_error_m", 81.32e-3);
-  ExpectMeasured(dob, "rms_tracking_error_m", 37.07e-3);
+  // Without its observer bound (the default; 81.32 / 37.07 mm with it, docs/dob-ancc.md §11).
+  ExpectMeasured(dob, "max_tracking_error_m", 71.22e-3);
+  ExpectMeasured(dob, "rms_tracking_error_m", 34.26e-3);
   // Off: the 20 ms latency and the valve lag come back (measured 43 mm max, 30 mm RMS against
   // 3.5 and 1.2 mm). "Measurably": at least 3x on both.
   EXPECT_GT(Get(off, "max_tracking_error_m"), 3.0 * Get(on, "max_tracking_error_m"));
   EXPECT_GT(Get(off, "rms_tracking_error_m"), 3.0 * Get(on, "rms_tracking_error_m"));
   EXPECT_LT(Get(off, "compensation_efficiency"), Get(on, "compensation_efficiency"));
   // The paper-faithful controller under the same conditions: the independent estimate
-  // is about twice the paper's 35 mm (measured 81 mm, 11x dob_ancc_plus).
+  // is about twice the paper's 35 mm (measured 71 mm, 10x dob_ancc_plus).
   EXPECT_GT(Get(dob, "max_tracking_error_m"), 0.035);
   EXPECT_GT(Get(dob, "max_tracking_error_m"), 5.0 * Get(on, "max_tracking_error_m"));
   EXPECT_LT(Get(dob, "compensation_efficiency"), Get(on, "compensation_efficiency"));
@@ -179,9 +178,9 @@ TEST(DobAnccPlusTargets, FullCraneVariantsAsMeasuredAndBeatPredictionOffAndDobAn
   // 14.213 / 6.383 mm in the sea, 46.41 mm prediction off, 0.8351 m dob_ancc; the dob_ancc
   // figures are of its unbounded observer). dob_ancc: 1.1783 m before the stroke
   // shaper's hysteresis and hold (docs/stroke-management.md §3), 0.8185 m before its same-instant
-  // rejoin gap (same section, "Independent of the sample period"), 1.2915 m after it; with its
-  // observer bounded at the cylinder's capacity (docs/dob-ancc.md §11, on by default with the
-  // equilibrium start of docs/crane.md) 0.19762 m.
+  // rejoin gap (same section, "Independent of the sample period"), 1.2915 m after it and before
+  // the equilibrium start (docs/crane.md); 0.19762 m with its observer bounded at the cylinder's
+  // capacity (docs/dob-ancc.md §11, off by default).
   ExpectMeasured(sine, "max_tracking_error_m", 10.852e-3);
   ExpectMeasured(sine, "rms_tracking_error_m", 4.549e-3);
   ExpectMeasured(sine, "compensation_efficiency", 0.995624);
@@ -191,10 +190,10 @@ TEST(DobAnccPlusTargets, FullCraneVariantsAsMeasuredAndBeatPredictionOffAndDobAn
   ExpectMeasured(sea, "compensation_efficiency", 0.978301);
   ExpectMeasured(sea, "compensation_efficiency_rms", 0.983604);
   ExpectMeasured(off, "max_tracking_error_m", 41.75e-3);
-  ExpectMeasured(dob, "max_tracking_error_m", 0.19762);
+  ExpectMeasured(dob, "max_tracking_error_m", 1.0106);
   // The prediction and dob_ancc_plus's other parts are what the efficiency gate cannot see:
-  // without them the error is 3.9x (prediction off; 4.8x on the rigid crane) and 18x
-  // (dob_ancc, bounded) larger.
+  // without them the error is 3.9x (prediction off; 4.8x on the rigid crane) and 93x
+  // (dob_ancc) larger.
   EXPECT_GT(Get(off, "max_tracking_error_m"), 2.0 * Get(sine, "max_tracking_error_m"));
   EXPECT_GT(Get(off, "rms_tracking_error_m"), 2.0 * Get(sine, "rms_tracking_error_m"));
   EXPECT_GT(Get(dob, "max_tracking_error_m"), 10.0 * Get(sine, "max_tracking_error_m"));

@@ -92,10 +92,10 @@ TEST(StrokeLimit, NoEndStopOnThePinnedSeaState4AndTheStopWithoutIt) {
 // outside. About 2 s of CPU per run. Re-measured 2026-12-22 after the same-instant rejoin gap
 // (docs/stroke-management.md "Independent of the sample period"): dob_ancc flexible moved from
 // 0.816 m, 0.8643 to 0.969 m, 0.9077 (shorter intervals: 18.0 s limited of 60 -> 12.0 s), the
-// others by less than their bands. Re-measured again after the equilibrium start and dob_ancc's
-// observer bound on by default (docs/crane.md, docs/dob-ancc.md §11): dob_ancc rigid 0.639 m,
-// 0.9053 -> 0.179 m, 0.9675 and flexible 0.969 m, 0.9077 -> 0.188 m, 0.9612 (its observer no
-// longer winds up; 1.0 and 6.0 s limited), PID within 3 %.
+// others by less than their bands. Re-measured again after the equilibrium start (docs/crane.md):
+// dob_ancc rigid 0.639 m, 0.9053 -> 0.624 m, 0.9053 and flexible 0.969 m, 0.9077 -> 0.829 m,
+// 0.8636, PID within 3 %. With dob_ancc's observer bound (docs/dob-ancc.md §11, off by default)
+// dob_ancc measures 0.179 m, 0.9675 (rigid) and 0.188 m, 0.9612 (flexible).
 struct SineCase {
   const char* controller;
   const char* structure;
@@ -105,8 +105,8 @@ struct SineCase {
 TEST(StrokeLimit, RealisticCraneSineKeepsItsTracking) {
   for (const SineCase& c :
        {SineCase{"pid", "rigid", 0.2982, 0.9302}, SineCase{"pid", "flexible", 0.2575, 0.9403},
-        SineCase{"dob_ancc", "rigid", 0.1785, 0.9675},
-        SineCase{"dob_ancc", "flexible", 0.1882, 0.9612}}) {
+        SineCase{"dob_ancc", "rigid", 0.6243, 0.9053},
+        SineCase{"dob_ancc", "flexible", 0.8293, 0.8636}}) {
     SCOPED_TRACE(std::string(c.controller) + " " + c.structure);
     const nlohmann::json s =
         RunScenario("scenarios/crane_realistic_sine.toml",

@@ -43,10 +43,10 @@ struct DobAnccConfig {
   double b2_max_kg_per_m = 1e6;
   bool observer_enabled = true;
   // Overload bound of the observer (docs/dob-ancc.md §11): Δ̂ within ratio·[−A_o, A_i]·(P_s − P_t)
-  // of the nominal model, the cylinder's force range, and ζ does not wind up past it. 1 (the
-  // default since the crane's equilibrium start, docs/dob-ancc.md §11): the cylinder's capacity;
-  // 0: off.
-  double disturbance_limit_capacity_ratio = 1.0;
+  // of the nominal model, the cylinder's force range, and ζ does not wind up past it. 1: the
+  // cylinder's capacity; 0 (the default): off. On by default it raised a false alarm and end-stop
+  // hits in the beam-sea headings of the heading study (docs/dob-ancc.md §11).
+  double disturbance_limit_capacity_ratio = 0.0;
   bool adaptation_enabled = true;
   double spool_limit = 1.0;        // |x_v| <= spool_limit <= 1
   StrokeLimitConfig stroke_limit;  // controller.stroke_limit.*: x_d shaped near the stroke ends

@@ -28,6 +28,22 @@ const std::vector<std::string> kRunArgs = {
     "--set", "output.camera=wide",
 };
 
+// The child's environment: this process's, except that under the sanitizer build
+// (tests/ci/sanitizers.sh sets ASAN_OPTIONS) LeakSanitizer's exit-time check is turned off for
+// the child. Started from this test binary, that check's thread-suspending tracer crashes
+// ("Tracer caught signal 11") in the interrupted video run, which turns the child's exit status
+// 130 into an abort; the same run started from a shell exits 130 with the check on and no leak
+// report. The cause is not found; every other sanitizer check stays on.
+std::vector<std::string> ChildEnvironment() {
+  std::vector<std::string> env;
+  for (char** e = environ; *e != nullptr; ++e) {
+    std::string entry = *e;
+    if (entry.rfind("ASAN_OPTIONS=", 0) == 0) entry += ":detect_leaks=0";
+    env.push_back(entry);
+  }
+  return env;
+}
+
 // Starts `ahcsim <kRunArgs> -o dir` with stderr to `err`; returns the child's pid.
 pid_t Start(const fs::path& dir, const fs::path& err) {
   std::vector<std::string> args = kRunArgs;
@@ -36,11 +52,15 @@ pid_t Start(const fs::path& dir, const fs::path& err) {
   std::vector<char*> argv{const_cast<char*>(AHCSIM_BINARY)};
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> env = ChildEnvironment();
+  std::vector<char*> envp;
+  for (auto& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {  // only async-signal-safe calls until exec
     const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) dup2(fd, STDERR_FILENO);
-    execv(AHCSIM_BINARY, argv.data());
+    execve(AHCSIM_BINARY, argv.data(), envp.data());
     _exit(127);
   }
   return pid;
